@@ -40,7 +40,9 @@ std::string SolverOptions::validate() const {
 std::string SolveResult::brief_report() const {
   std::ostringstream s;
   s << to_string(method) << ": " << to_string(status) << ", J = " << objective
-    << ", violation = " << constraint_violation << ", iterations = " << iterations
+    << ", violation = " << constraint_violation;
+  if (!worst_constraint.empty()) s << " (" << worst_constraint << ")";
+  s << ", iterations = " << iterations
     << ", flow-map evaluations = " << flowmap_evaluations << ", Jacobians = "
     << jacobian_evaluations << ", wall = " << wall_seconds.total << " s";
   if (!success()) s << " (" << message << ")";
@@ -356,8 +358,16 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     tr.constraint_bounds(&gl, &gu);
     tr.variable_bounds(&xl, &xu);
     double viol = 0;
-    for (int i = 0; i < g.size(); ++i) viol = std::max({viol, gl(i) - g(i), g(i) - gu(i)});
-    for (int i = 0; i < z.size(); ++i) viol = std::max({viol, xl(i) - z(i), z(i) - xu(i)});
+    for (int i = 0; i < g.size(); ++i)
+      if (const double e = std::max(gl(i) - g(i), g(i) - gu(i)); e > viol) {
+        viol = e;
+        result.worst_constraint = tr.constraint_name(i);
+      }
+    for (int i = 0; i < z.size(); ++i)
+      if (const double e = std::max(xl(i) - z(i), z(i) - xu(i)); e > viol) {
+        viol = e;
+        result.worst_constraint = tr.variable_name(i);
+      }
     result.constraint_violation = viol;
     result.node_states = tr.node_states();
     result.initial_state = result.node_states.col(0);

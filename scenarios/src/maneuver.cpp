@@ -183,6 +183,7 @@ Maneuver LoadManeuver(const std::string& path) {
   if (root.Has("integrator")) {
     const MapReader i = root.Map("integrator");
     m.relative_tolerance = i.NumberOr("relative_tolerance", m.relative_tolerance, Bounds::Closed(1e-12, 1e-3), "");
+    m.fixed_step_s = i.NumberOr("fixed_step_s", m.fixed_step_s, Bounds::Closed(0, 0.05), "s");
     m.fd_relative_step = i.NumberOr("fd_relative_step", m.fd_relative_step, Bounds::Open(0, 0.1), "");
     m.fd_state_relative_step = i.NumberOr("fd_state_relative_step", m.fd_state_relative_step, Bounds::Open(0, 0.1), "");
     i.Finish();
@@ -245,6 +246,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   for (const ManeuverControl& c : m.controls) fo.controls.push_back(c.name);
   fo.control_mode = VehicleFlowMapOptions::ControlMode::kAbsolute;
   fo.integrator = DefaultSimulationIntegrator(m.relative_tolerance);
+  fo.fixed_step_s = m.fixed_step_s;
   VehicleFlowMap flow(vehicle, ao, res.trim.pilot, fo);
   const Aircraft& aircraft = flow.aircraft();
   const std::vector<std::string> names = flow.state_names();
@@ -373,6 +375,9 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.ipopt_numeric_options["acceptable_obj_change_tol"] = m.acceptable_objective_change;
   so.ipopt_integer_options["acceptable_iter"] = 3;
   so.print_level = log != nullptr ? 5 : 0;
+  for (const auto& kv : m.ipopt_string_options) so.ipopt_string_options[kv.first] = kv.second;
+  for (const auto& kv : m.ipopt_integer_options) so.ipopt_integer_options[kv.first] = kv.second;
+  for (const auto& kv : m.ipopt_numeric_options) so.ipopt_numeric_options[kv.first] = kv.second;
   {
     std::ostringstream s;
     s << "optimize " << m.name << ": " << optim::to_string(m.method) << ", " << m.arcs << " arcs x " << m.knots_per_arc
@@ -473,6 +478,7 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
       {"Tf_s", s.final_time},
       {"objective", s.objective},
       {"constraint_violation", s.constraint_violation},
+      {"solver_worst_constraint", s.worst_constraint},
       {"history_violation", r.history_violation},
       {"worst_constraint", r.worst_constraint},
       {"iterations", s.iterations},

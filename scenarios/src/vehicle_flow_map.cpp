@@ -76,8 +76,10 @@ bool VehicleFlowMapOptions::IsValid(std::string* error) const {
       return fail("unknown output '" + o + "' (expected a TimeHistoryColumns() name other than time_s)");
     if (!seen.insert(o).second) return fail("output '" + o + "' given twice");
   }
+  if (!(std::isfinite(fixed_step_s) && fixed_step_s >= 0.0))
+    return fail("fixed_step_s = " + Num(fixed_step_s) + " s: expected >= 0 (0 = CVODE)");
   std::string why;
-  if (!integrator.IsValid(&why)) return fail("integrator: " + why);
+  if (fixed_step_s == 0.0 && !integrator.IsValid(&why)) return fail("integrator: " + why);
   return true;
 }
 
@@ -230,6 +232,41 @@ multibody::OdeIntegrator& VehicleFlowMap::IntegratorFor(int num_quadratures) {
   return integrators_.emplace(num_quadratures, std::move(ode)).first->second;
 }
 
+bool VehicleFlowMap::Rk4To(double* t, Eigen::VectorXd* z, double t_end, std::string* message) {
+  const double span = t_end - *t;
+  if (!(span > 0.0)) return true;
+  const long n = std::max(1L, static_cast<long>(std::ceil(span / options_.fixed_step_s * (1.0 - 1e-12))));
+  const double h = span / static_cast<double>(n);
+  const double t0 = *t;
+  for (Eigen::VectorXd* k : {&rk_k1_, &rk_k2_, &rk_k3_, &rk_k4_}) k->resize(z->size());
+  for (long i = 0; i < n; ++i) {
+    const double ti = t0 + h * static_cast<double>(i);
+    AugmentedRhs(ti, *z, rk_k1_);
+    rk_z_ = *z + 0.5 * h * rk_k1_;
+    AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k2_);
+    rk_z_ = *z + 0.5 * h * rk_k2_;
+    AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k3_);
+    rk_z_ = *z + h * rk_k3_;
+    AugmentedRhs(ti + h, rk_z_, rk_k4_);
+    rk_z_ = *z + (h / 6.0) * (rk_k1_ + 2.0 * rk_k2_ + 2.0 * rk_k3_ + rk_k4_);
+    if (!rk_z_.allFinite()) {
+      std::ostringstream m;
+      m << "RK4 step " << Num(h) << " s from t = " << Num(ti) << " s gave a non-finite state (step too large for the model's fastest mode, or the model left its range)";
+      *message = m.str();
+      last_failure_time_s_ = ti;
+      *t = ti;
+      return false;
+    }
+    z->swap(rk_z_);
+    ++last_statistics_.num_steps;
+    last_statistics_.num_rhs_evaluations += 4;
+  }
+  *t = t_end;  // exactly
+  last_statistics_.last_step_s = h;
+  last_statistics_.current_time_s = t_end;
+  return true;
+}
+
 FlowStatus VehicleFlowMap::integrate_arc(const Eigen::VectorXd& x_start, const ArcControl& control,
                                          const ArcRequest& request, ArcSolution* solution) {
   last_failure_time_s_ = std::numeric_limits<double>::quiet_NaN();
@@ -302,7 +339,8 @@ FlowStatus VehicleFlowMap::IntegrateArcUnchecked(const Eigen::VectorXd& x_start,
       quadrature_scale_[j] = std::max(std::abs(y), 1.0) * (t1 - t0);
     }
   }
-  multibody::OdeIntegrator& ode = IntegratorFor(nq);
+  const bool rk4 = options_.fixed_step_s > 0.0;
+  multibody::OdeIntegrator* ode = rk4 ? nullptr : &IntegratorFor(nq);
 
   // Segments: restart where the model's right-hand side jumps (an engine failure in the arc).
   std::vector<double> cuts;
@@ -329,7 +367,22 @@ FlowStatus VehicleFlowMap::IntegrateArcUnchecked(const Eigen::VectorXd& x_start,
       which.push_back(j);
     }
     times.push_back(cut);
-    const multibody::OdeResult r = ode.Integrate(t, z, times);
+    if (rk4) {
+      for (size_t k = 0; k < times.size(); ++k) {
+        std::string why;
+        if (!Rk4To(&t, &z, times[k], &why)) {
+          std::ostringstream m;
+          m << me << why << " (arc [" << Num(t0) << ", " << Num(t1) << "] s)";
+          return FlowStatus::failure(m.str());
+        }
+        if (k < which.size()) solution->sampled_states.col(static_cast<Eigen::Index>(which[k])) = z.head(nx);
+      }
+      next += which.size();
+      while (next < samples.size() && samples[next] <= cut)
+        solution->sampled_states.col(static_cast<Eigen::Index>(next++)) = z.head(nx);
+      continue;
+    }
+    const multibody::OdeResult r = ode->Integrate(t, z, times);
     const multibody::OdeStatistics& s = r.statistics;
     last_statistics_.num_steps += s.num_steps;
     last_statistics_.num_rhs_evaluations += s.num_rhs_evaluations;

@@ -409,5 +409,83 @@ TEST(VehicleFlowMap, RestartsAtAnEngineFailureInsideTheArc) {
   EXPECT_LT(whole.sampled_outputs(ir, 2), 0.9 * whole.sampled_outputs(ir, 1));
 }
 
+TEST(VehicleFlowMap, FixedStepRk4ConvergesAtFourthOrderAndHasSmoothDerivatives) {
+  // The fixed-step RK4 option (VehicleFlowMapOptions::fixed_step_s) on a 1-s collective ramp
+  // near hover (10 rotor revolutions), against CVODE at rtol 1e-11 as the reference.
+  // (1) Accuracy: classical RK4 has global error C h^4 (Hairer, Norsett & Wanner, "Solving ODEs I",
+  //     sec. II.3), so halving h must divide the error by 2^4 = 16; we accept 10-22 (the
+  //     reference's own error and the h^5 term move the ratio; measured below). The error at
+  //     h = 1 ms is printed for docs/maneuvers.md.
+  // (2) Smoothness: a fixed step sequence makes x_end a smooth function of the controls, so a
+  //     forward difference converges as its step shrinks: the quotients for steps 1e-5 and 1e-6
+  //     of the collective agree to 1e-3 of the largest sensitivity (truncation ~ step x second
+  //     derivative, round-off ~ 1e-16 x |x| / 1e-6 ~ 1e-8). With CVODE at rtol 1e-8 the same
+  //     quotients differ by more (step-size control noise), which is shown, not asserted.
+  const Shared& s = Get();
+  const double T = 1.0, c1 = kCollective - 0.03;
+  ArcRequest req;
+  req.t_start = 0.0;
+  req.t_end = T;
+  req.sample_times = {0.5};
+  auto run = [&](const VehicleFlowMapOptions& o, double c_end) {
+    VehicleFlowMap map(Xv15(), AircraftOptions(), HoverPilot(), o);
+    ArcSolution sol;
+    const FlowStatus st = map.integrate_arc(s.x0, LinearControl(0.0, T, kCollective, c_end), req, &sol);
+    EXPECT_TRUE(st.ok) << st.message;
+    return sol.x_end;
+  };
+  VehicleFlowMap probe(Xv15(), AircraftOptions(), HoverPilot());
+  const auto names = probe.state_names();
+  auto index = [&](const std::string& n) {
+    return static_cast<Eigen::Index>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  // Compared states: height, pitch attitude, rotor speed, vertical velocity (the slow states a
+  // maneuver constrains), each in its own unit.
+  const std::vector<Eigen::Index> slow = {index("fuselage.z_E"), index("fuselage.euler_y"),
+                                          index("right.shaft.speed"), index("fuselage.vz_E")};
+  VehicleFlowMapOptions ref_o;
+  ref_o.integrator = DefaultSimulationIntegrator(1e-11);
+  const Eigen::VectorXd ref = run(ref_o, c1);
+  double err[3];
+  const double steps[3] = {4e-3, 2e-3, 1e-3};
+  for (int k = 0; k < 3; ++k) {
+    VehicleFlowMapOptions o;
+    o.fixed_step_s = steps[k];
+    const Eigen::VectorXd x = run(o, c1);
+    err[k] = 0;
+    for (Eigen::Index i : slow) err[k] = std::max(err[k], std::abs(x[i] - ref[i]) / std::max(1.0, std::abs(ref[i])));
+    std::printf("RK4 h = %.0f ms: max relative error of z_E, theta, Omega, w %.3g\n", 1e3 * steps[k], err[k]);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double ratio = err[k] / err[k + 1];
+    EXPECT_GT(ratio, 10.0) << "h " << steps[k];
+    EXPECT_LT(ratio, 22.0) << "h " << steps[k];
+  }
+  // The arc moves those states far more than the error (the comparison is not void).
+  double moved = 0;
+  for (Eigen::Index i : slow) moved = std::max(moved, std::abs(ref[i] - s.x0[i]) / std::max(1.0, std::abs(ref[i])));
+  EXPECT_GT(moved, 1e3 * err[2]);
+
+  auto quotient_spread = [&](const VehicleFlowMapOptions& o) {
+    const Eigen::VectorXd x = run(o, c1);
+    const Eigen::VectorXd d5 = (run(o, c1 + 1e-5) - x) / 1e-5, d6 = (run(o, c1 + 1e-6) - x) / 1e-6;
+    double spread = 0, scale = 0;
+    for (Eigen::Index i : slow) {
+      spread = std::max(spread, std::abs(d5[i] - d6[i]));
+      scale = std::max(scale, std::abs(d5[i]));
+    }
+    return spread / scale;
+  };
+  VehicleFlowMapOptions rk;
+  rk.fixed_step_s = 1e-3;
+  const double rk_spread = quotient_spread(rk);
+  VehicleFlowMapOptions cv;
+  cv.integrator = DefaultSimulationIntegrator(1e-8);
+  const double cv_spread = quotient_spread(cv);
+  std::printf("forward differences, step 1e-5 vs 1e-6 of the collective: RK4 %.3g, CVODE rtol 1e-8 %.3g\n",
+              rk_spread, cv_spread);
+  EXPECT_LT(rk_spread, 1e-3);
+}
+
 }  // namespace
 }  // namespace proprotor::scenarios

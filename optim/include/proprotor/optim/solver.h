@@ -69,6 +69,9 @@ struct SolveResult {
   ShootingMethod method = ShootingMethod::kSingleMultiple;
   double objective = 0.0;         ///< J at the returned point
   double constraint_violation = 0.0; ///< max over constraints and variable bounds, unscaled
+  /// Name of the constraint or variable bound of constraint_violation (constraint_name() /
+  /// variable_name() of the transcription), empty when nothing is violated.
+  std::string worst_constraint;
   int iterations = 0;
   long flowmap_evaluations = 0;   ///< arc integrations
   long function_evaluations = 0;

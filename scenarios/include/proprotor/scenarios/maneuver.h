@@ -15,6 +15,7 @@
 #include <Eigen/Dense>
 #include <iosfwd>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 #include "proprotor/multibody/vehicle_config.h"
@@ -78,6 +79,8 @@ struct Maneuver {
   int threads = 0;                     ///< 0 = hardware concurrency
   bool neglect_carried_sensitivities = false;  ///< see optim::TranscriptionOptions
   double relative_tolerance = 1e-8;    ///< CVODE (tight: the Jacobians are finite differences)
+  /// > 0: fixed-step RK4 arcs of this step instead of CVODE (VehicleFlowMapOptions::fixed_step_s), s.
+  double fixed_step_s = 0.0;
   /// Forward-difference steps, relative to each variable's typical value: controls, T_f and H(0)
   /// (fd_relative_step), and the states at the arc starts (fd_state_relative_step). The CVODE
   /// error at rtol 1e-8 is noise of ~1e-7 relative in an arc's end state: a state step of 1e-5
@@ -85,6 +88,10 @@ struct Maneuver {
   /// agrees with central differences to 1 % (docs/maneuvers.md, "Derivatives").
   double fd_relative_step = 1e-4;
   double fd_state_relative_step = 1e-3;
+  /// Ipopt options applied after all of the above (benchmarks and studies; not read from files).
+  std::map<std::string, std::string> ipopt_string_options;
+  std::map<std::string, int> ipopt_integer_options;
+  std::map<std::string, double> ipopt_numeric_options;
 };
 
 /// @throws InputError naming file, key, value and what was expected; unknown keys are errors.

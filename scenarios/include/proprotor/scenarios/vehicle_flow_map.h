@@ -78,6 +78,16 @@ struct VehicleFlowMapOptions {
   /// group's typical magnitude, see StateGroupAbsoluteTolerances); one of size n_x is used as
   /// given. relative_tolerances, when set, has size n_x.
   multibody::OdeOptions integrator = DefaultSimulationIntegrator(1e-6);
+  /// > 0: integrate with the classical fourth-order Runge-Kutta method at a fixed step instead
+  /// of CVODE (`integrator` is then unused), s. Each stretch between sample times (and the
+  /// engine-failure time) is cut into ceil(length / fixed_step_s) equal steps. The arc map is
+  /// then a fixed composition of smooth functions of x_start, the knots and the arc times, so
+  /// finite-difference derivatives of it carry no step-size-control noise (an adaptive
+  /// integrator's step sequence changes with the perturbation; at rtol 1e-8 that left 1-10 %
+  /// errors in the maneuver Jacobians, docs/maneuvers.md "Derivatives"). Explicit: only for
+  /// models whose fastest modes the step resolves stably (|lambda| h < 2.78); no error control,
+  /// the accuracy is the step's (validated in tests/scenarios/test_vehicle_flow_map.cpp).
+  double fixed_step_s = 0.0;
   /// Outputs, in output-vector order: names of TimeHistoryColumns() other than "time_s", with
   /// the values of TimeHistoryRow() (x_m and y_m from the state, as in the simulation CSV).
   /// Empty (the default): all of them, in TimeHistoryColumns() order.
@@ -153,6 +163,9 @@ class VehicleFlowMap final : public optim::FlowMap {
   void PilotAtCurrent(double t_s, multibody::PilotInputs* pilot);
   void AugmentedRhs(double t_s, const Eigen::VectorXd& z, Eigen::VectorXd& zdot);
   multibody::OdeIntegrator& IntegratorFor(int num_quadratures);
+  /// Fixed-step RK4 from (t, z) to t_end (see VehicleFlowMapOptions::fixed_step_s); z updated.
+  /// @return false with *message if a derivative or the state became non-finite.
+  bool Rk4To(double* t, Eigen::VectorXd* z, double t_end, std::string* message);
   optim::FlowStatus IntegrateArcUnchecked(const Eigen::VectorXd& x_start, const optim::ArcControl& control,
                                           const optim::ArcRequest& request, optim::ArcSolution* solution);
 
@@ -173,6 +186,7 @@ class VehicleFlowMap final : public optim::FlowMap {
   const optim::ArcControl* control_ = nullptr;
   const std::vector<int>* quadrature_outputs_ = nullptr;
   Eigen::VectorXd u_, u_dot_, u_ddot_, xdot_, x_work_;
+  Eigen::VectorXd rk_k1_, rk_k2_, rk_k3_, rk_k4_, rk_z_;  // RK4 stages (fixed_step_s > 0)
   Eigen::VectorXd quadrature_scale_;  // S_j of the scaled quadrature states (output unit x s)
   multibody::PilotInputs pilot_work_;
   double last_failure_time_s_ = std::numeric_limits<double>::quiet_NaN();
