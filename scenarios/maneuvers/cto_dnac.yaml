@@ -73,6 +73,10 @@ solver:
   constraint_tolerance: 1.0e-3
   max_wall_time_s: 1800
 integrator:
-  relative_tolerance: 1.0e-8
-  fd_relative_step: 1.0e-4        # controls, T_f, H(0): step / typical value
-  fd_state_relative_step: 1.0e-3  # arc start states (CVODE noise, docs/maneuvers.md)
+  # Fixed-step RK4, 2 ms (7 deg of azimuth at 589 rpm) instead of CVODE: the arc map is then
+  # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
+  # 1-10 % noise in them). Error 3e-6 relative over a 1-s arc against CVODE at 1e-11; stable to
+  # 4 ms with the M = 1 blades (M = 5 blades need <= 1 ms or CVODE). docs/maneuvers.md "Derivatives".
+  fixed_step_s: 0.002
+  fd_relative_step: 1.0e-6        # controls, T_f, H(0): step / typical value
+  fd_state_relative_step: 1.0e-6  # arc start states

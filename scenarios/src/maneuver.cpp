@@ -267,6 +267,18 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     if (s.name.find(".engine.") != std::string::npos) s.time_scale = optim::TimeScale::kFast;
     s.initial_value = x0[static_cast<Eigen::Index>(i)];
     s.typical = typical[static_cast<Eigen::Index>(i)];
+    // The glued (slow) states are NLP variables: their typical magnitude is the NLP scaling
+    // (Ipopt user-scaling, 1/typical), so it must be the size of their change in a maneuver
+    // (Betts, "Practical Methods for Optimal Control", 2nd ed., sec. 1.16), not the integrator's
+    // absolute-tolerance scale used for the fast states (0.01 rad on the attitude, the full
+    // rotor speed on the shaft): with those the scaled attitude moved ~17 and the scaled rotor
+    // speed ~0.15 in the hover RTO, and the quasi-Newton iterations wandered (docs/maneuvers.md).
+    if (s.time_scale == optim::TimeScale::kSlow) {
+      if (info[i].unit == "rad") s.typical = 0.1;                                 // attitude, nacelle angle
+      else if (s.name == "fuselage.x_E" || s.name == "fuselage.y_E") s.typical = 10.0;  // m
+      else if (s.name.find(".shaft.speed") != std::string::npos)                 // 5 % of the trim speed
+        s.typical = 0.05 * std::max(std::abs(x0[static_cast<Eigen::Index>(i)]), 1.0);
+    }
     s.perturbation = m.fd_state_relative_step * s.typical;
     // Bounds at the arc boundaries on the slow rigid-body states: the model's valid envelope,
     // and a box that keeps the multiple-shooting node variables from running away.

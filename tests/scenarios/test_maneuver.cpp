@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "proprotor/multibody/propulsion.h"
 #include "proprotor/scenarios/hv.h"
@@ -183,7 +187,8 @@ std::map<std::string, std::vector<double>> ReadCsv(const std::string& path) {
 
 // A reduced rejected take-off, solved in CI (the full rto_lower / rto_upper / cto problems take
 // tens of minutes and run in bench/bench_maneuver): XV-15 in hover, the right engine fails at
-// t = 0, the collective is the only control (two linear arcs), T_f = 3 s fixed; maximize H(0)
+// t = 0, the collective is the only control (two linear arcs), T_f = 3 s fixed, RK4 arcs at the
+// shipped files' 2-ms step; maximize H(0)
 // such that the aircraft reaches H = 3.5 m at T_f sinking at no more than 2.5 m/s (paper eq. 19
 // and its terminal conditions on H and V_Z), rotor speed within 85-104 %. The constraints are
 // checked on the written CSV (not the solver's flag), within the solver's constraint tolerance
@@ -202,7 +207,8 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
          "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
          "path:\n  NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}\n"
          "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
-         "solver: {max_iterations: 80, tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n";
+         "solver: {max_iterations: 80, tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
+         "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
   const Maneuver m = LoadManeuver(dir + "reduced_rto.yaml");
   const ManeuverResult r = SolveManeuver(LoadVehicle(m.vehicle_file), m);
   ASSERT_TRUE(r.solve.success()) << r.solve.brief_report();
@@ -232,6 +238,47 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
                                validation::Format("%.2f", r.initial_height_m),
                                validation::Format("%.2f", r.guess_initial_height_m), "> fixed-control start + 0.5 m",
                                "optimality vs the trim-controls flight (BML eq. 19)");
+}
+
+// The shipped hover maneuvers solved with DSMS at their default settings (issue 6: "converge
+// with DSMS ... and every constraint is satisfied in the written time histories, checked by a
+// test that reads the CSV"). Each solve takes 10-40 min on 2 cores, so the solves are not part of
+// the test suite: scripts/validate_maneuvers.sh runs `proprotor optimize` on each file into
+// $PROPROTOR_MANEUVER_RESULTS/<name>_0kt/ and then this test, which reads summary.json and
+// maneuver.csv there. Without that variable the test is skipped. Every terminal bound (last row)
+// and path bound (all rows) of the maneuver file is checked in the CSV, within the file's
+// constraint tolerance in the quantity's own unit.
+TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
+  const char* root = std::getenv("PROPROTOR_MANEUVER_RESULTS");
+  if (root == nullptr) GTEST_SKIP() << "set PROPROTOR_MANEUVER_RESULTS (scripts/validate_maneuvers.sh)";
+  const char* list = std::getenv("PROPROTOR_MANEUVERS");
+  std::vector<std::string> names;
+  std::stringstream ss(list ? list : "rto_lower,rto_upper,cto");
+  for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+  for (const std::string& name : names) {
+    SCOPED_TRACE(name);
+    const Maneuver m = LoadManeuver(ManeuverPath(name));
+    const std::string dir = std::string(root) + "/" + name + "_0kt/";
+    std::ifstream sf(dir + "summary.json");
+    ASSERT_TRUE(sf.good()) << dir << "summary.json";
+    const nlohmann::json summary = nlohmann::json::parse(sf);
+    EXPECT_EQ(summary.at("method"), "dsms");
+    const std::string status = summary.at("status");
+    EXPECT_TRUE(status == "converged" || status == "acceptable") << summary.dump(2);
+    const auto csv = ReadCsv(dir + "maneuver.csv");
+    ASSERT_TRUE(csv.count("time_s")) << dir << "maneuver.csv";
+    const double tol = m.constraint_tolerance;
+    auto check = [&](const ManeuverBound& b, bool whole) {
+      ASSERT_TRUE(csv.count(b.quantity)) << b.quantity;
+      const std::vector<double>& v = csv.at(b.quantity);
+      for (size_t i = whole ? 0 : v.size() - 1; i < v.size(); ++i) {
+        EXPECT_GE(v[i], b.lower - tol) << b.quantity << " at t = " << csv.at("time_s")[i] << " s";
+        EXPECT_LE(v[i], b.upper + tol) << b.quantity << " at t = " << csv.at("time_s")[i] << " s";
+      }
+    };
+    for (const ManeuverBound& b : m.terminal) check(b, false);
+    for (const ManeuverBound& b : m.path) check(b, true);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Issue 6 validation (long: 10-40 min per maneuver on 2 cores, so not in the test suite): solves
+# the shipped hover maneuvers with DSMS at their default settings, then runs the test that reads
+# each written maneuver.csv and checks every terminal and path bound of the file
+# (ManeuverValidation.ShippedHoverManeuversMeetEveryBoundInTheirCsv).
+#   scripts/validate_maneuvers.sh [OUT_DIR] [names, default rto_lower,rto_upper,cto]
+# Needs a build (scripts/build.sh). A maneuver whose summary.json already says converged or
+# acceptable is not solved again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-results/validation_maneuvers}"
+names="${2:-rto_lower,rto_upper,cto}"
+mkdir -p "$out"
+IFS=',' read -ra list <<< "$names"
+for n in "${list[@]}"; do
+  d="$out/${n}_0kt"
+  if [ -f "$d/summary.json" ] && grep -Eq '"status": "(converged|acceptable)"' "$d/summary.json"; then
+    echo "$n: already solved ($d)"
+    continue
+  fi
+  build/scenarios/proprotor optimize "scenarios/maneuvers/$n.yaml" --method dsms --out "$d" --verbose 1 > "$out/$n.log" 2>&1 || true
+  tail -n 2 "$out/$n.log"
+done
+PROPROTOR_MANEUVER_RESULTS="$(cd "$out" && pwd)" PROPROTOR_MANEUVERS="$names" \
+  build/tests/test_scenarios --gtest_filter='ManeuverValidation.*'
