@@ -1,6 +1,8 @@
 #include "proprotor/optim/solver.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -172,6 +174,18 @@ class ShootingNlp : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
+    // With Ipopt's iteration output on, name the worst-violated constraint at the last point
+    // evaluated (the accepted trial point; Ipopt 3.11 does not hand out the current iterate).
+    if (options_.print_level > 0 && g_.size() > 0) {
+      double worst = 0.0;
+      int at = -1;
+      for (Index i = 0; i < g_.size(); ++i)
+        if (const double e = std::max(gl_(i) - g_(i), g_(i) - gu_(i)); e > worst) {
+          worst = e;
+          at = static_cast<int>(i);
+        }
+      if (at >= 0) std::printf("      worst constraint: %s %.3g (unscaled)\n", tr_->constraint_name(at).c_str(), worst);
+    }
     if (options_.max_wall_time_in_seconds > 0 &&
         seconds_since(start_) > options_.max_wall_time_in_seconds) {
       time_limit_hit_ = true;
