@@ -241,19 +241,24 @@ bool VehicleFlowMap::Rk4To(double* t, Eigen::VectorXd* z, double t_end, std::str
   for (Eigen::VectorXd* k : {&rk_k1_, &rk_k2_, &rk_k3_, &rk_k4_}) k->resize(z->size());
   for (long i = 0; i < n; ++i) {
     const double ti = t0 + h * static_cast<double>(i);
-    AugmentedRhs(ti, *z, rk_k1_);
-    rk_z_ = *z + 0.5 * h * rk_k1_;
-    AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k2_);
-    rk_z_ = *z + 0.5 * h * rk_k2_;
-    AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k3_);
-    rk_z_ = *z + h * rk_k3_;
-    AugmentedRhs(ti + h, rk_z_, rk_k4_);
+    try {
+      AugmentedRhs(ti, *z, rk_k1_);
+      rk_z_ = *z + 0.5 * h * rk_k1_;
+      AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k2_);
+      rk_z_ = *z + 0.5 * h * rk_k2_;
+      AugmentedRhs(ti + 0.5 * h, rk_z_, rk_k3_);
+      rk_z_ = *z + h * rk_k3_;
+      AugmentedRhs(ti + h, rk_z_, rk_k4_);
+    } catch (const std::exception& e) {
+      *message = "RK4 step from t = " + Num(ti) + " s: the right-hand side failed: " + e.what();
+      *t = ti;
+      return false;
+    }
     rk_z_ = *z + (h / 6.0) * (rk_k1_ + 2.0 * rk_k2_ + 2.0 * rk_k3_ + rk_k4_);
     if (!rk_z_.allFinite()) {
       std::ostringstream m;
       m << "RK4 step " << Num(h) << " s from t = " << Num(ti) << " s gave a non-finite state (step too large for the model's fastest mode, or the model left its range)";
       *message = m.str();
-      last_failure_time_s_ = ti;
       *t = ti;
       return false;
     }
@@ -339,6 +344,21 @@ FlowStatus VehicleFlowMap::IntegrateArcUnchecked(const Eigen::VectorXd& x_start,
       quadrature_scale_[j] = std::max(std::abs(y), 1.0) * (t1 - t0);
     }
   }
+  // A failure names its cause and returns the last good state in x_end (with H, speed and rotor
+  // speeds in the message).
+  auto fail_with_last_good = [&](const std::string& what, double t_fail, const Eigen::VectorXd& good) {
+    last_failure_time_s_ = t_fail;
+    std::ostringstream m;
+    m << me << what;
+    if (good.size() >= nx && good.head(nx).allFinite()) {
+      solution->x_end = good.head(nx);
+      const Eigen::Vector3d v(good[index_v_E_[0]], good[index_v_E_[1]], good[index_v_E_[2]]);
+      m << "; last good state (returned in x_end) at t = " << Num(t_fail) << " s: H = " << Num(-good[index_z_E_])
+        << " m, |v_E| = " << Num(v.norm()) << " m/s, rotor speeds " << Num(good[index_shaft_speed_[0]]) << ", "
+        << Num(good[index_shaft_speed_[1]]) << " rad/s";
+    }
+    return FlowStatus::failure(m.str());
+  };
   const bool rk4 = options_.fixed_step_s > 0.0;
   multibody::OdeIntegrator* ode = rk4 ? nullptr : &IntegratorFor(nq);
 
@@ -370,11 +390,8 @@ FlowStatus VehicleFlowMap::IntegrateArcUnchecked(const Eigen::VectorXd& x_start,
     if (rk4) {
       for (size_t k = 0; k < times.size(); ++k) {
         std::string why;
-        if (!Rk4To(&t, &z, times[k], &why)) {
-          std::ostringstream m;
-          m << me << why << " (arc [" << Num(t0) << ", " << Num(t1) << "] s)";
-          return FlowStatus::failure(m.str());
-        }
+        if (!Rk4To(&t, &z, times[k], &why))  // z is the last good state, at t
+          return fail_with_last_good(why + " (arc [" + Num(t0) + ", " + Num(t1) + "] s)", t, z);
         if (k < which.size()) solution->sampled_states.col(static_cast<Eigen::Index>(which[k])) = z.head(nx);
       }
       next += which.size();
@@ -397,20 +414,10 @@ FlowStatus VehicleFlowMap::IntegrateArcUnchecked(const Eigen::VectorXd& x_start,
     last_statistics_.last_step_s = s.last_step_s;
     last_statistics_.current_time_s = s.current_time_s;
     if (!r.status.ok()) {
-      last_failure_time_s_ = r.status.t_s;
-      const Eigen::VectorXd& good = r.status.last_good_state;
       std::ostringstream m;
-      m << me << multibody::OdeStatus::CodeName(r.status.code) << " at t = " << Num(r.status.t_s) << " s (arc ["
-        << Num(t0) << ", " << Num(t1) << "] s): " << r.status.message;
-      if (good.size() >= nx && good.head(nx).allFinite()) {
-        solution->x_end = good.head(nx);
-        const Eigen::Vector3d v(good[index_v_E_[0]], good[index_v_E_[1]], good[index_v_E_[2]]);
-        m << "; last good state (returned in x_end) at t = " << Num(r.status.t_s)
-          << " s: H = " << Num(-good[index_z_E_]) << " m, |v_E| = " << Num(v.norm())
-          << " m/s, rotor speeds " << Num(good[index_shaft_speed_[0]]) << ", " << Num(good[index_shaft_speed_[1]])
-          << " rad/s";
-      }
-      return FlowStatus::failure(m.str());
+      m << multibody::OdeStatus::CodeName(r.status.code) << " at t = " << Num(r.status.t_s) << " s (arc [" << Num(t0)
+        << ", " << Num(t1) << "] s): " << r.status.message;
+      return fail_with_last_good(m.str(), r.status.t_s, r.status.last_good_state);
     }
     for (size_t k = 0; k < which.size(); ++k)
       solution->sampled_states.col(static_cast<Eigen::Index>(which[k])) =

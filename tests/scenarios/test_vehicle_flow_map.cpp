@@ -371,6 +371,22 @@ TEST(VehicleFlowMap, IntegratorAndModelFailuresAndIncrements) {
   EXPECT_FALSE(st.ok);
   EXPECT_NE(st.message.find("kRhsFailure"), std::string::npos) << st.message;
   std::printf("%s\n", st.message.c_str());
+
+  // The same with fixed-step RK4: the collective ramp 0 -> +0.6 leaves the travel
+  // (0.469 + 0.6 (t / 0.1 s) > 1) at t = 0.0885 s; the failure names the cause and returns the
+  // state of the last completed 1-ms step (at 0.088 s).
+  VehicleFlowMapOptions rk = o;
+  rk.fixed_step_s = 1e-3;
+  VehicleFlowMap rk_map(Xv15(), AircraftOptions(), HoverPilot(), rk);
+  knots << 0.0, 0.6, 0.0, 0.0;
+  EXPECT_NO_THROW(st = rk_map.integrate_arc(x0, ArcControl(0.0, 0.1, knots), req, &sol));
+  EXPECT_FALSE(st.ok);
+  EXPECT_NE(st.message.find("right-hand side failed"), std::string::npos) << st.message;
+  EXPECT_NE(st.message.find("last good state"), std::string::npos) << st.message;
+  std::printf("%s\n", st.message.c_str());
+  EXPECT_NEAR(rk_map.last_failure_time_s(), 0.088, 1e-9);
+  EXPECT_TRUE(sol.x_end.allFinite());
+  EXPECT_NE(sol.x_end, x0);
 }
 
 TEST(VehicleFlowMap, RestartsAtAnEngineFailureInsideTheArc) {

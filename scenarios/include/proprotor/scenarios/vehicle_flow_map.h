@@ -164,7 +164,8 @@ class VehicleFlowMap final : public optim::FlowMap {
   void AugmentedRhs(double t_s, const Eigen::VectorXd& z, Eigen::VectorXd& zdot);
   multibody::OdeIntegrator& IntegratorFor(int num_quadratures);
   /// Fixed-step RK4 from (t, z) to t_end (see VehicleFlowMapOptions::fixed_step_s); z updated.
-  /// @return false with *message if a derivative or the state became non-finite.
+  /// @return false with *message if the right-hand side threw or the state became non-finite; *t and *z are
+  ///         then the last good time and state.
   bool Rk4To(double* t, Eigen::VectorXd* z, double t_end, std::string* message);
   optim::FlowStatus IntegrateArcUnchecked(const Eigen::VectorXd& x_start, const optim::ArcControl& control,
                                           const optim::ArcRequest& request, optim::ArcSolution* solution);
