@@ -351,7 +351,16 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       rq.t_start = 0.0;
       rq.t_end = m.final_time_guess_s;
       optim::ArcSolution sol;
-      const optim::FlowStatus st = flow.integrate_arc(x, hold, rq, &sol);
+      optim::FlowStatus st = flow.integrate_arc(x, hold, rq, &sol);
+      if (!st.ok && m.initial_height_upper_m > m.initial_height_guess_m) {
+        // From the guessed height the fixed-control flight may reach the ground before T_f (the
+        // hover RTO upper branch: from 40 m it is at the ground after 9.15 s of the 10): measure
+        // the height lost from the top of the H(0) range instead.
+        say("guess: the fixed-control flight from H(0) = " + std::to_string(m.initial_height_guess_m) +
+            " m failed (" + st.message + "); measuring it from H(0) = " + std::to_string(m.initial_height_upper_m) + " m");
+        x[iz] = -m.initial_height_upper_m;
+        st = flow.integrate_arc(x, hold, rq, &sol);
+      }
       if (st.ok) {
         const double target = std::isfinite(it->lower) && std::isfinite(it->upper) ? 0.5 * (it->lower + it->upper)
                               : std::isfinite(it->lower)                           ? it->lower
