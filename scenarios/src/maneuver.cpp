@@ -334,7 +334,8 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   p.objective_typical = 10.0;
 
   // 4. The guess: a previous solution, or the trim controls held with H(0) set so that the
-  // fixed-control flight ends at the terminal height (when the maneuver prescribes one).
+  // fixed-control flight ends at the terminal height (when the maneuver prescribes one), else at
+  // the path constraint's lowest height (the CTO's 35 ft; without either, the file's guess).
   optim::InitialGuess guess;
   if (previous != nullptr) {
     guess = optim::guess_from(*previous);
@@ -342,8 +343,14 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     guess.final_time = m.final_time_guess_s;
     Eigen::VectorXd x = x0;
     x[iz] = -m.initial_height_guess_m;
-    const auto it = std::find_if(m.terminal.begin(), m.terminal.end(), [](const ManeuverBound& b) { return b.quantity == "H_m"; });
-    if (it != m.terminal.end()) {
+    const auto is_height = [](const ManeuverBound& b) { return b.quantity == "H_m"; };
+    auto it = std::find_if(m.terminal.begin(), m.terminal.end(), is_height);
+    bool found = it != m.terminal.end();
+    if (!found) {
+      it = std::find_if(m.path.begin(), m.path.end(), [&](const ManeuverBound& b) { return is_height(b) && std::isfinite(b.lower); });
+      found = it != m.path.end();
+    }
+    if (found) {
       Eigen::MatrixXd knots(p.num_controls(), 2);
       for (int j = 0; j < p.num_controls(); ++j) knots.row(j).setConstant(p.controls[static_cast<size_t>(j)].guess);
       const optim::ArcControl hold(0.0, m.final_time_guess_s, knots);
@@ -368,6 +375,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         const double drop = sol.x_end[iz] - x[iz];  // > 0: the aircraft sank
         x[iz] = std::clamp(-(target + drop), -m.initial_height_upper_m, -m.initial_height_lower_m);
       } else {
+        x[iz] = -m.initial_height_guess_m;
         say("guess: the fixed-control flight failed (" + st.message + "); H(0) guess kept");
       }
     }
