@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
@@ -61,6 +62,15 @@ InitialGuess guess_from(const SolveResult& previous) {
 }
 
 namespace {
+
+// Largest bound violation of v in [lo, hi] (0 when all hold) and its index (-1 then).
+std::pair<int, double> WorstViolation(const Eigen::VectorXd& v, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  std::pair<int, double> worst{-1, 0.0};
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (const double e = std::max(lo(i) - v(i), v(i) - hi(i)); e > worst.second) worst = {static_cast<int>(i), e};
+  return worst;
+}
+
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -176,16 +186,9 @@ class ShootingNlp : public Ipopt::TNLP {
     iterations_ = iter;
     // With Ipopt's iteration output on, name the worst-violated constraint at the last point
     // evaluated (the accepted trial point; Ipopt 3.11 does not hand out the current iterate).
-    if (options_.print_level > 0 && g_.size() > 0) {
-      double worst = 0.0;
-      int at = -1;
-      for (Index i = 0; i < g_.size(); ++i)
-        if (const double e = std::max(gl_(i) - g_(i), g_(i) - gu_(i)); e > worst) {
-          worst = e;
-          at = static_cast<int>(i);
-        }
-      if (at >= 0) std::printf("      worst constraint: %s %.3g (unscaled)\n", tr_->constraint_name(at).c_str(), worst);
-    }
+    if (options_.print_level > 0 && g_.size() > 0)
+      if (const auto [at, worst] = WorstViolation(g_, gl_, gu_); at >= 0)
+        std::printf("      worst constraint: %s %.3g (unscaled)\n", tr_->constraint_name(at).c_str(), worst);
     if (options_.max_wall_time_in_seconds > 0 &&
         seconds_since(start_) > options_.max_wall_time_in_seconds) {
       time_limit_hit_ = true;
@@ -371,18 +374,11 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     Eigen::VectorXd gl, gu, xl, xu;
     tr.constraint_bounds(&gl, &gu);
     tr.variable_bounds(&xl, &xu);
-    double viol = 0;
-    for (int i = 0; i < g.size(); ++i)
-      if (const double e = std::max(gl(i) - g(i), g(i) - gu(i)); e > viol) {
-        viol = e;
-        result.worst_constraint = tr.constraint_name(i);
-      }
-    for (int i = 0; i < z.size(); ++i)
-      if (const double e = std::max(xl(i) - z(i), z(i) - xu(i)); e > viol) {
-        viol = e;
-        result.worst_constraint = tr.variable_name(i);
-      }
-    result.constraint_violation = viol;
+    const auto [gi, g_viol] = WorstViolation(g, gl, gu);
+    const auto [zi, z_viol] = WorstViolation(z, xl, xu);
+    result.constraint_violation = std::max(g_viol, z_viol);
+    if (z_viol > g_viol) result.worst_constraint = tr.variable_name(zi);
+    else if (gi >= 0) result.worst_constraint = tr.constraint_name(gi);
     result.node_states = tr.node_states();
     result.initial_state = result.node_states.col(0);
     try {

@@ -343,14 +343,12 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     guess.final_time = m.final_time_guess_s;
     Eigen::VectorXd x = x0;
     x[iz] = -m.initial_height_guess_m;
-    const auto is_height = [](const ManeuverBound& b) { return b.quantity == "H_m"; };
-    auto it = std::find_if(m.terminal.begin(), m.terminal.end(), is_height);
-    bool found = it != m.terminal.end();
-    if (!found) {
-      it = std::find_if(m.path.begin(), m.path.end(), [&](const ManeuverBound& b) { return is_height(b) && std::isfinite(b.lower); });
-      found = it != m.path.end();
-    }
-    if (found) {
+    const ManeuverBound* it = nullptr;  // the height bound the guessed flight aims at
+    for (const ManeuverBound& b : m.terminal)
+      if (b.quantity == "H_m") it = &b;
+    for (const ManeuverBound& b : m.path)
+      if (it == nullptr && b.quantity == "H_m" && std::isfinite(b.lower)) it = &b;
+    if (it != nullptr) {
       Eigen::MatrixXd knots(p.num_controls(), 2);
       for (int j = 0; j < p.num_controls(); ++j) knots.row(j).setConstant(p.controls[static_cast<size_t>(j)].guess);
       const optim::ArcControl hold(0.0, m.final_time_guess_s, knots);
@@ -404,9 +402,6 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.ipopt_numeric_options["acceptable_obj_change_tol"] = m.acceptable_objective_change;
   so.ipopt_integer_options["acceptable_iter"] = 3;
   so.print_level = log != nullptr ? 5 : 0;
-  for (const auto& kv : m.ipopt_string_options) so.ipopt_string_options[kv.first] = kv.second;
-  for (const auto& kv : m.ipopt_integer_options) so.ipopt_integer_options[kv.first] = kv.second;
-  for (const auto& kv : m.ipopt_numeric_options) so.ipopt_numeric_options[kv.first] = kv.second;
   {
     std::ostringstream s;
     s << "optimize " << m.name << ": " << optim::to_string(m.method) << ", " << m.arcs << " arcs x " << m.knots_per_arc

@@ -15,7 +15,6 @@
 #include <Eigen/Dense>
 #include <iosfwd>
 #include <limits>
-#include <map>
 #include <string>
 #include <vector>
 #include "proprotor/multibody/vehicle_config.h"
@@ -88,10 +87,6 @@ struct Maneuver {
   /// agrees with central differences to 1 % (docs/maneuvers.md, "Derivatives").
   double fd_relative_step = 1e-4;
   double fd_state_relative_step = 1e-3;
-  /// Ipopt options applied after all of the above (benchmarks and studies; not read from files).
-  std::map<std::string, std::string> ipopt_string_options;
-  std::map<std::string, int> ipopt_integer_options;
-  std::map<std::string, double> ipopt_numeric_options;
 };
 
 /// @throws InputError naming file, key, value and what was expected; unknown keys are errors.
