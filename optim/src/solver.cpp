@@ -1,8 +1,11 @@
 #include "proprotor/optim/solver.h"
 
+#include "proprotor/optim/bfgs.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -95,7 +98,7 @@ class ShootingNlp : public Ipopt::TNLP {
     n = tr_->num_variables();
     m = tr_->num_constraints();
     nnz_jac_g = tr_->num_jacobian_nonzeros();
-    nnz_h_lag = 0;
+    nnz_h_lag = dense_hessian() ? n * (n + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -180,6 +183,47 @@ class ShootingNlp : public Ipopt::TNLP {
     return true;
   }
 
+  // Dense BFGS Hessian (SolverOptions::hessian = kDenseBfgs), lower triangle row by row. Each new
+  // point adds the pair s = z - z_prev, y = grad L(z) - grad L(z_prev) with the multipliers of
+  // this call at both points (Nocedal & Wright eq. 18.13); Ipopt has evaluated the Jacobian at z
+  // before it asks for the Hessian there, so this costs no flow-map integration.
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool,
+              Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    if (!dense_hessian()) return false;
+    if (values == nullptr) {
+      Index k = 0;
+      for (Index i = 0; i < n; ++i)
+        for (Index j = 0; j <= i; ++j, ++k) {
+          iRow[k] = i;
+          jCol[k] = j;
+        }
+      return k == nele_hess;
+    }
+    if (!ensure_jacobian(x, n)) return false;
+    const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
+    auto lagrangian_gradient = [&](const Eigen::VectorXd& grad, const Eigen::VectorXd& jac) {
+      Eigen::VectorXd gl = obj_factor * grad;
+      const auto& r = tr_->jacobian_rows();
+      const auto& c = tr_->jacobian_cols();
+      for (size_t e = 0; e < r.size(); ++e) gl(c[e]) += jac(static_cast<Eigen::Index>(e)) * lam(r[e]);
+      return gl;
+    };
+    if (!bfgs_) {
+      const Eigen::VectorXd typical = tr_->variable_typical();
+      bfgs_ = std::make_unique<DampedBfgs>(typical.cwiseInverse());
+    } else if (jac_z_ != bfgs_z_) {
+      bfgs_->Update(jac_z_ - bfgs_z_, lagrangian_gradient(grad_, jac_) - lagrangian_gradient(bfgs_grad_, bfgs_jac_));
+    }
+    bfgs_z_ = jac_z_;
+    bfgs_grad_ = grad_;
+    bfgs_jac_ = jac_;
+    const Eigen::MatrixXd h = bfgs_->Hessian();
+    Index k = 0;
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j <= i; ++j) values[k++] = h(i, j);
+    return true;
+  }
+
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
@@ -216,8 +260,10 @@ class ShootingNlp : public Ipopt::TNLP {
   std::string last_failure_;
   Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_;
   double obj_final_ = 0;
+  std::unique_ptr<DampedBfgs> bfgs_;
 
  private:
+  bool dense_hessian() const { return options_.hessian == HessianApproximation::kDenseBfgs; }
   Eigen::VectorXd map(const Number* x, Index n) const {
     return Eigen::Map<const Eigen::VectorXd>(x, n);
   }
@@ -249,6 +295,7 @@ class ShootingNlp : public Ipopt::TNLP {
   const SolverOptions& options_;
   Clock::time_point start_;
   Eigen::VectorXd xl_, xu_, gl_, gu_, g_, grad_, jac_, jac_z_;
+  Eigen::VectorXd bfgs_z_, bfgs_grad_, bfgs_jac_;  // the point of the last BFGS pair
   bool jac_valid_ = false;
 };
 
@@ -283,7 +330,13 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   auto opt = app->Options();
   opt->SetStringValue("sb", "yes");
   opt->SetIntegerValue("print_level", options.print_level);
-  opt->SetStringValue("hessian_approximation", "limited-memory");
+  opt->SetStringValue("hessian_approximation",
+                      options.hessian == HessianApproximation::kDenseBfgs ? "exact" : "limited-memory");
+  // Ipopt picks the adaptive barrier update by default for its own quasi-Newton Hessian only; the
+  // dense BFGS is one too. With the monotone update the hover RTO kept mu at 10^-2.5 for 50
+  // iterations (the barrier problem is never solved to 10 mu with a quasi-Newton Hessian), so the
+  // complementarity stayed at 3e-2 and no point could be accepted (docs/maneuvers.md).
+  if (options.hessian == HessianApproximation::kDenseBfgs) opt->SetStringValue("mu_strategy", "adaptive");
   opt->SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
   opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetNumericValue("tol", options.tolerance);

@@ -177,6 +177,9 @@ Maneuver LoadManeuver(const std::string& path) {
     m.acceptable_objective_change =
         s.NumberOr("acceptable_objective_change", m.acceptable_objective_change, Bounds::Open(0, 1), "");
     m.threads = static_cast<int>(s.Has("threads") ? s.Integer("threads", Bounds::Closed(0, 256), "") : 0);
+    if (s.Has("hessian"))
+      m.hessian = s.Choice("hessian", {"limited_memory", "bfgs"}) == "bfgs" ? optim::HessianApproximation::kDenseBfgs
+                                                                         : optim::HessianApproximation::kLimitedMemory;
     if (s.Has("neglect_carried_sensitivities")) m.neglect_carried_sensitivities = s.Bool("neglect_carried_sensitivities");
     s.Finish();
   }
@@ -395,6 +398,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.tolerance = m.tolerance;
   so.constraint_tolerance = m.constraint_tolerance;
   so.max_wall_time_in_seconds = m.max_wall_time_s;
+  so.hessian = m.hessian;
   // Stop at the gradients' noise floor: feasible and the objective no longer moving.
   so.ipopt_numeric_options["acceptable_tol"] = 1.0;
   so.ipopt_numeric_options["acceptable_dual_inf_tol"] = 1e10;

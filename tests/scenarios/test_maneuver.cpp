@@ -111,6 +111,10 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   };
   std::ofstream(dir + "ok.yaml") << base + controls + "gross_weight_lb: 15000\n";
   EXPECT_NEAR(LoadManeuver(dir + "ok.yaml").gross_mass_kg, 15000 * 0.45359237, 1e-6);  // lb -> kg
+  std::ofstream(dir + "bfgs.yaml") << base + controls + "solver: {hessian: bfgs}\n";
+  EXPECT_EQ(LoadManeuver(dir + "bfgs.yaml").hessian, optim::HessianApproximation::kDenseBfgs);
+  EXPECT_EQ(LoadManeuver(dir + "ok.yaml").hessian, optim::HessianApproximation::kLimitedMemory);
+  expect_error("hessian.yaml", base + controls + "solver: {hessian: exact}\n", "hessian");
   expect_error("unknown_key.yaml", base + controls + "arc: 3\n", "arc");
   expect_error("unknown_quantity.yaml", base + controls + "terminal: {H_ft: {value: 3}}\n", "H_ft");
   expect_error("unknown_control.yaml", base + "controls: {throttle: {lower_pct: 0, upper_pct: 1, rate_weight: 1}}\n",

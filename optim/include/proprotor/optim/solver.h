@@ -1,6 +1,7 @@
 #pragma once
 /// @file Solve an OptimalControlProblem by DSS, DMS or DSMS with Ipopt (interior point,
-/// limited-memory quasi-Newton Hessian). Ipopt stays behind this header.
+/// quasi-Newton Hessian: Ipopt's limited-memory BFGS or a dense damped BFGS). Ipopt stays
+/// behind this header.
 #include <map>
 #include <string>
 
@@ -12,6 +13,12 @@
 
 namespace proprotor::optim {
 
+/// Hessian of the Lagrangian handed to Ipopt.
+enum class HessianApproximation {
+  kLimitedMemory,  ///< Ipopt's L-BFGS (limited_memory_max_history pairs)
+  kDenseBfgs,      ///< DampedBfgs over all variables, every pair kept (bfgs.h)
+};
+
 /// Solver options (Ceres-style: defaults plus validate()).
 struct SolverOptions {
   ShootingMethod method = ShootingMethod::kSingleMultiple;
@@ -22,7 +29,8 @@ struct SolverOptions {
   double max_wall_time_in_seconds = 0.0; ///< stop after this time; 0 = no limit
   int print_level = 0;                   ///< Ipopt print_level (0 silent .. 12)
   bool user_scaling = true;              ///< scale by the typical magnitudes (Ipopt user-scaling)
-  int limited_memory_max_history = 6;    ///< L-BFGS memory
+  HessianApproximation hessian = HessianApproximation::kLimitedMemory;
+  int limited_memory_max_history = 6;    ///< L-BFGS memory (kLimitedMemory)
   /// Pass-through Ipopt options (applied last, so they override the above).
   std::map<std::string, std::string> ipopt_string_options;
   std::map<std::string, int> ipopt_integer_options;

@@ -76,6 +76,8 @@ struct Maneuver {
   /// objective changes by less than this (relative; Ipopt acceptable_obj_change_tol).
   double acceptable_objective_change = 1e-3;
   int threads = 0;                     ///< 0 = hardware concurrency
+  /// `solver.hessian`: limited_memory (Ipopt's L-BFGS) or bfgs (dense damped BFGS, optim/bfgs.h).
+  optim::HessianApproximation hessian = optim::HessianApproximation::kLimitedMemory;
   bool neglect_carried_sensitivities = false;  ///< see optim::TranscriptionOptions
   double relative_tolerance = 1e-8;    ///< CVODE (tight: the Jacobians are finite differences)
   /// > 0: fixed-step RK4 arcs of this step instead of CVODE (VehicleFlowMapOptions::fixed_step_s), s.

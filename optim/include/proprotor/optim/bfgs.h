@@ -1,0 +1,40 @@
+#pragma once
+/// @file Dense damped BFGS approximation of a Lagrangian Hessian, kept in scaled variables.
+///
+/// Used by solve() when SolverOptions::hessian is kDenseBfgs: the matrix is handed to Ipopt as
+/// its "exact" Hessian. Unlike Ipopt's limited-memory BFGS, which rebuilds its matrix every
+/// iteration from the last few (s, y) pairs on top of a fresh multiple of the identity, this one
+/// accumulates every pair (Nocedal & Wright, "Numerical Optimization", 2nd ed., sec. 6.1), and
+/// Powell's damping (N&W procedure 18.2) keeps it positive definite when s'y is small or negative,
+/// as in the SQP codes the hybrid shooting paper's method was built on.
+#include <Eigen/Dense>
+
+namespace proprotor::optim {
+
+class DampedBfgs {
+ public:
+  /// @param scale d > 0 per variable: the matrix is kept for the scaled variables d .* z
+  ///        (Ipopt's user scaling), where its identity start is meaningful.
+  explicit DampedBfgs(Eigen::VectorXd scale);
+
+  /// Records the step s = z_new - z_old and the change y of the Lagrangian gradient between the
+  /// two points (same multipliers), both unscaled. The first accepted pair first rescales the
+  /// identity start by y'y / s'y (N&W eq. 6.20) when s'y > 0. Steps with s = 0 are ignored.
+  /// @return false if the pair was ignored.
+  bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y);
+
+  /// The approximation of the unscaled Hessian, D B D with D = diag(scale).
+  Eigen::MatrixXd Hessian() const;
+
+  /// Number of pairs taken, and how many of them were damped.
+  int updates() const { return updates_; }
+  int damped_updates() const { return damped_; }
+
+ private:
+  Eigen::VectorXd d_;
+  Eigen::MatrixXd b_;  // scaled-variable matrix
+  int updates_ = 0;
+  int damped_ = 0;
+};
+
+}  // namespace proprotor::optim

@@ -1,0 +1,87 @@
+// Dense damped BFGS (bfgs.h): the secant condition, Powell's damping, and solves with it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "proprotor/optim/bfgs.h"
+#include "proprotor/optim/example_problems.h"
+#include "proprotor/optim/solver.h"
+
+namespace proprotor::optim {
+namespace {
+
+// Undamped update: B+ s = y exactly (the secant equation, Nocedal & Wright eq. 6.6), B+ stays
+// symmetric positive definite, and on a quadratic with Hessian A the pairs s_i, y_i = A s_i of n
+// A-conjugate steps reproduce A (the hereditary property of the Broyden class on quadratics,
+// which exact line searches provide: N&W sec. 6.4, Dennis & More 1977).
+TEST(DampedBfgs, SecantConditionAndQuadraticRecovery) {
+  // A = D At D with a well-conditioned At (eigenvalues 2.3-3.6) in the scaled variables
+  // d .* z: the identity start (rescaled by y'y/s'y) is then within the damping threshold.
+  Eigen::MatrixXd At(3, 3);
+  At << 3, 0.5, 0, 0.5, 3, 0.3, 0, 0.3, 2.5;
+  const Eigen::VectorXd scale = (Eigen::VectorXd(3) << 1.0, 10.0, 0.1).finished();
+  const Eigen::MatrixXd A = scale.asDiagonal() * At * scale.asDiagonal();
+  DampedBfgs b(scale);
+  // A-conjugate steps: Gram-Schmidt of the unit vectors in the A inner product.
+  Eigen::MatrixXd S = Eigen::MatrixXd::Identity(3, 3);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j)
+      S.col(i) -= (S.col(j).dot(A * S.col(i)) / S.col(j).dot(A * S.col(j))) * S.col(j);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXd s = S.col(i), y = A * s;
+    ASSERT_TRUE(b.Update(s, y));
+    const Eigen::MatrixXd H = b.Hessian();
+    EXPECT_LT((H * s - y).norm(), 1e-12 * y.norm()) << "secant condition after update " << i;
+    EXPECT_LT((H - H.transpose()).norm(), 1e-12 * H.norm());
+    EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff(), 0.0);
+  }
+  EXPECT_LT((b.Hessian() - A).norm(), 1e-10 * A.norm());
+  EXPECT_EQ(b.updates(), 3);
+  EXPECT_EQ(b.damped_updates(), 0);
+}
+
+// Negative curvature along s (s'y < 0, a nonconvex Lagrangian): Powell's damping replaces y by r
+// with s'r = 0.2 s'Bs (N&W procedure 18.2), B+ s = r, and B+ stays positive definite; a zero step
+// is ignored.
+TEST(DampedBfgs, DampingKeepsPositiveDefiniteOnNegativeCurvature) {
+  DampedBfgs b(Eigen::VectorXd::Ones(2));
+  ASSERT_TRUE(b.Update(Eigen::Vector2d(1, 0), Eigen::Vector2d(2, 0)));  // B = 2 I after this
+  const Eigen::Vector2d s(0, 1), y(0, -1);
+  ASSERT_TRUE(b.Update(s, y));
+  EXPECT_EQ(b.damped_updates(), 1);
+  const Eigen::MatrixXd H = b.Hessian();
+  EXPECT_NEAR(s.dot(H * s), 0.2 * 2.0, 1e-12);  // B+ s = r, s'r = 0.2 s'B s with s'Bs = 2
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H).eigenvalues().minCoeff(), 0.0);
+  EXPECT_FALSE(b.Update(Eigen::Vector2d::Zero(), Eigen::Vector2d(1, 1)));
+  EXPECT_THROW(DampedBfgs(Eigen::Vector2d(1, 0)), std::invalid_argument);
+}
+
+// The validation problems of test_validation.cpp solved with the dense BFGS Hessian reach the
+// same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method.
+TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {
+  for (ShootingMethod m : {ShootingMethod::kSingle, ShootingMethod::kMultiple, ShootingMethod::kSingleMultiple}) {
+    SolverOptions o;
+    o.method = m;
+    o.derivatives.num_threads = 2;
+    o.max_iterations = 300;
+    o.hessian = HessianApproximation::kDenseBfgs;
+    const double l = 1.0 / 9.0, bd_reference = 4.0 / (9.0 * l);
+    auto bd = examples::bryson_denham(l, 6, 4, 8, 20);
+    const SolveResult r = solve(bd.ocp, *bd.flow, o);
+    ASSERT_TRUE(r.success()) << r.brief_report();
+    EXPECT_NEAR(r.objective, bd_reference, 1e-3 * bd_reference) << to_string(m);
+    auto br = examples::brachistochrone(4, 4, 25);
+    const double br_reference = examples::brachistochrone_reference_time(2.0, 2.0, 9.81);
+    const SolveResult q = solve(br.ocp, *br.flow, o);
+    ASSERT_TRUE(q.success()) << q.brief_report();
+    EXPECT_NEAR(q.objective, br_reference, 1e-3 * br_reference) << to_string(m);
+    o.hessian = HessianApproximation::kLimitedMemory;
+    const SolveResult lr = solve(bd.ocp, *bd.flow, o), lq = solve(br.ocp, *br.flow, o);
+    std::printf("[dense bfgs] %s: bryson-denham %d iterations (L-BFGS %d), brachistochrone %d (L-BFGS %d)\n",
+                to_string(m), r.iterations, lr.iterations, q.iterations, lq.iterations);
+  }
+}
+
+}  // namespace
+}  // namespace proprotor::optim
