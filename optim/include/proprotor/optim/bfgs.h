@@ -6,7 +6,7 @@
 /// iteration from the last few (s, y) pairs on top of a fresh multiple of the identity, this one
 /// accumulates every pair (Nocedal & Wright, "Numerical Optimization", 2nd ed., sec. 6.1), and
 /// Powell's damping (N&W procedure 18.2) keeps it positive definite when s'y is small or negative,
-/// as in the SQP codes the hybrid shooting paper's method was built on.
+/// as in dense SQP codes (NPSOL's quasi-Newton Lagrangian Hessian).
 #include <Eigen/Dense>
 
 namespace proprotor::optim {
