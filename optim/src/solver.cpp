@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -260,7 +260,6 @@ class ShootingNlp : public Ipopt::TNLP {
   std::string last_failure_;
   Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_;
   double obj_final_ = 0;
-  std::unique_ptr<DampedBfgs> bfgs_;
 
  private:
   bool dense_hessian() const { return options_.hessian == HessianApproximation::kDenseBfgs; }
@@ -295,6 +294,7 @@ class ShootingNlp : public Ipopt::TNLP {
   const SolverOptions& options_;
   Clock::time_point start_;
   Eigen::VectorXd xl_, xu_, gl_, gu_, g_, grad_, jac_, jac_z_;
+  std::unique_ptr<DampedBfgs> bfgs_;                // kDenseBfgs only, made at the first eval_h
   Eigen::VectorXd bfgs_z_, bfgs_grad_, bfgs_jac_;  // the point of the last BFGS pair
   bool jac_valid_ = false;
 };
@@ -333,9 +333,9 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   opt->SetStringValue("hessian_approximation",
                       options.hessian == HessianApproximation::kDenseBfgs ? "exact" : "limited-memory");
   // Ipopt picks the adaptive barrier update by default for its own quasi-Newton Hessian only; the
-  // dense BFGS is one too. With the monotone update the hover RTO kept mu at 10^-2.5 for 50
-  // iterations (the barrier problem is never solved to 10 mu with a quasi-Newton Hessian), so the
-  // complementarity stayed at 3e-2 and no point could be accepted (docs/maneuvers.md).
+  // dense BFGS is one too. With the monotone update the hover RTO kept mu at 10^-2.5 from
+  // iteration 9 to 63 (the barrier problem was never solved to 10 mu), so the complementarity
+  // stayed at 3e-2 and no point could be accepted (docs/maneuvers.md).
   if (options.hessian == HessianApproximation::kDenseBfgs) opt->SetStringValue("mu_strategy", "adaptive");
   opt->SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
   opt->SetIntegerValue("max_iter", options.max_iterations);
