@@ -71,7 +71,7 @@ solver:
   tolerance: 1.0e-5
   # 1e-2 in each quantity's unit: above the model's own blade-passage ripple, which the terminal
   # and gluing rows see and whose phase turns with T_f (trimmed hover: q 5.7e-3 deg/s, rotor speed
-  # 1.9e-3 rad/s peak to peak); with 1e-3 no iterate met the tolerance three times in a row.
+  # 1.9e-3 rad/s peak to peak); with 1e-3 the cold hover RTO lower had not stopped at 53 iterations (1e-2: 46).
   # Dense BFGS: Ipopt's 6-pair L-BFGS never settled (docs/maneuvers.md, "What limited").
   constraint_tolerance: 1.0e-2
   hessian: bfgs
