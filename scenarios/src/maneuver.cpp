@@ -317,9 +317,23 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
                : c.name == "lateral"      ? tp.lateral.value
                : c.name == "pedal"        ? tp.pedal.value
                                           : tp.nacelle_rad.value;
-    cs.guess = std::clamp(cs.guess, c.lower, c.upper);
+    if (cs.guess < c.lower || cs.guess > c.upper) {
+      const ChannelUnit& ch = *std::find_if(std::begin(kChannels), std::end(kChannels),
+                                            [&](const ChannelUnit& k) { return c.name == k.name; });
+      std::ostringstream s;
+      s << "the trim needs " << c.name << " = " << cs.guess / ch.factor << " " << ch.unit
+        << ", outside the file's controls." << c.name << " limits [" << c.lower / ch.factor << ", "
+        << c.upper / ch.factor << "] " << ch.unit;
+      res.solve.status = optim::SolveStatus::kSolverFailure;
+      res.solve.message = s.str();
+      return res;
+    }
     cs.typical = c.name == "nacelle" ? 1.0 : 0.5;
     p.controls.push_back(cs);
+    // The controls are continuous through the failure: at t = 0 they are the trim's. Without this
+    // row the first knot is free and the optimum steps the collective at the failure instant
+    // (57.7 -> 48 % in the hover RTO lower), which no pilot or actuator can do.
+    p.boundary_constraints.push_back({c.name, optim::BoundaryPoint::kInitial, cs.guess, cs.guess, cs.typical});
   }
   p.final_time.free = true;
   p.final_time.value = m.final_time_guess_s;

@@ -232,6 +232,8 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
     EXPECT_LE(nr, 104.0 + tol);
   }
   EXPECT_NEAR(H.front(), r.initial_height_m, 1e-6);
+  // The controls are continuous through the failure: the collective starts at the trim's.
+  EXPECT_NEAR(csv.at("collective_pct").front(), 100.0 * r.trim.pilot.collective.value, 1e-6);
   // Better than holding the trim controls (the guess: that flight reaches 3.5 m at 3 s), by more
   // than the 1e-3 m the constraints allow.
   ASSERT_TRUE(std::isfinite(r.guess_initial_height_m));
