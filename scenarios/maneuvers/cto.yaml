@@ -45,6 +45,12 @@ final_time:
   guess_s: 15
   lower_s: 4
   upper_s: 40
+# Guess: a stabilized pilot (scenarios/pilot_law.h) that holds the rotor speed with the
+# collective and noses down 10 deg to gain the fly-away speed (at -8 deg it reached 18 m/s and
+# still sank at 2 m/s after 15 s).
+guess:
+  pilot: stabilized
+  pitch_change_deg: -10
 controls:
   collective:   {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}
   longitudinal: {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}

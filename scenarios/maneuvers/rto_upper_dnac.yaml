@@ -39,6 +39,16 @@ final_time:
   guess_s: 10
   lower_s: 2
   upper_s: 30
+# Guess: a stabilized pilot (scenarios/pilot_law.h) that holds the rotor speed with the
+# collective, noses down 8 deg to gain speed, and flares over the last 3 s (rotor speed spent to
+# 86 %, nose raised to +5 deg from the trim). Holding the trim controls instead left NR below its
+# floor and the barrier parameter grew to 10^3.7 in the first 15 iterations.
+guess:
+  pilot: stabilized
+  pitch_change_deg: -8
+  flare_s: 3
+  flare_NR_pct: 86
+  flare_pitch_change_deg: 5
 controls:
   collective:   {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}
   longitudinal: {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,7 @@
 #include "proprotor/scenarios/cli.h"
 #include "proprotor/scenarios/fan_plot.h"
 #include "proprotor/scenarios/input_error.h"
+#include "proprotor/scenarios/pilot_law.h"
 #include "proprotor/scenarios/simulation.h"
 #include "proprotor/scenarios/trim_command.h"
 #include "proprotor/scenarios/units.h"
@@ -140,6 +142,18 @@ Maneuver LoadManeuver(const std::string& path) {
     m.final_time_upper_s = t.Number("upper_s", Bounds::Closed(m.final_time_lower_s, 600), "s");
     m.final_time_guess_s = t.Number("guess_s", Bounds::Closed(m.final_time_lower_s, m.final_time_upper_s), "s");
     t.Finish();
+  }
+  if (root.Has("guess")) {
+    const MapReader g = root.Map("guess");
+    m.guess_pilot = g.Choice("pilot", {"hold", "stabilized"}) == "stabilized" ? Maneuver::GuessPilot::kStabilized
+                                                                             : Maneuver::GuessPilot::kHold;
+    PilotLawOptions& l = m.guess_law;
+    l.rotor_speed_target_pct = g.NumberOr("NR_pct", NAN, Bounds::Closed(50, 130), "%");
+    l.pitch_change_rad = g.NumberOr("pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
+    l.flare_s = g.NumberOr("flare_s", 0.0, Bounds::Closed(0, m.final_time_guess_s), "s");
+    l.flare_rotor_speed_pct = g.NumberOr("flare_NR_pct", NAN, Bounds::Closed(50, 130), "%");
+    l.flare_pitch_change_rad = g.NumberOr("flare_pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
+    g.Finish();
   }
   {
     const MapReader c = root.Map("controls");
@@ -350,9 +364,10 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     p.path_constraints.push_back({b.quantity, b.lower, b.upper, b.samples_per_arc, TypicalOf(b.quantity)});
   p.objective_typical = 10.0;
 
-  // 4. The guess: a previous solution, or the trim controls held with H(0) set so that the
-  // fixed-control flight ends at the terminal height (when the maneuver prescribes one), else at
-  // the path constraint's lowest height (the CTO's 35 ft; without either, the file's guess).
+  // 4. The guess: a previous solution, or a flight from the trim (the trim controls held, or the
+  // stabilizing pilot law) with H(0) set so that it ends at the terminal height (when the
+  // maneuver prescribes one), else its lowest point is at the path constraint's lowest height (the
+  // CTO's 35 ft); without either, the file's H(0) guess.
   optim::InitialGuess guess;
   if (previous != nullptr) {
     guess = optim::guess_from(*previous);
@@ -361,11 +376,54 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     Eigen::VectorXd x = x0;
     x[iz] = -m.initial_height_guess_m;
     const ManeuverBound* it = nullptr;  // the height bound the guessed flight aims at
+    bool terminal_height = false;
     for (const ManeuverBound& b : m.terminal)
-      if (b.quantity == "H_m") it = &b;
+      if (b.quantity == "H_m") it = &b, terminal_height = true;
     for (const ManeuverBound& b : m.path)
       if (it == nullptr && b.quantity == "H_m" && std::isfinite(b.lower)) it = &b;
-    if (it != nullptr) {
+    const double target = it == nullptr                                     ? 0.0
+                          : std::isfinite(it->lower) && std::isfinite(it->upper) ? 0.5 * (it->lower + it->upper)
+                          : std::isfinite(it->lower)                           ? it->lower
+                                                                               : it->upper;
+    std::string how = "trim controls held";
+    if (m.guess_pilot == Maneuver::GuessPilot::kStabilized) {
+      // Flown from the top of the H(0) range (out of ground effect, clear of the ground), then
+      // shifted down: the flight does not depend on height out of ground effect.
+      const Eigen::Index nu = p.num_controls();
+      Eigen::VectorXd u0(nu), lo(nu), hi(nu);
+      for (Eigen::Index j = 0; j < nu; ++j) {
+        const optim::ControlSpec& c = p.controls[static_cast<size_t>(j)];
+        u0[j] = c.guess, lo[j] = c.lower, hi[j] = c.upper;
+      }
+      x[iz] = -m.initial_height_upper_m;
+      const auto fl = std::make_shared<PilotLawFlight>(FlyPilotLaw(flow, x, u0, lo, hi, m.final_time_guess_s, m.guess_law));
+      if (!fl->ok) {
+        res.solve.status = optim::SolveStatus::kSolverFailure;
+        res.solve.message = "guess: " + fl->message;
+        return res;
+      }
+      const Eigen::RowVectorXd z = fl->states.row(iz);
+      const double shift = it == nullptr ? -m.initial_height_guess_m - x[iz]
+                                         : -target - (terminal_height ? z[z.size() - 1] : z.maxCoeff());
+      x[iz] = std::clamp(x[iz] + shift, -m.initial_height_upper_m, -m.initial_height_lower_m);
+      fl->states.row(iz).array() += x[iz] - z[0];
+      const double Tf = m.final_time_guess_s;
+      auto at = [fl, Tf](const Eigen::MatrixXd& v, double tau) -> Eigen::VectorXd {
+        const Eigen::VectorXd& t = fl->time_s;
+        const double s = std::clamp(tau * Tf, t[0], t[t.size() - 1]);
+        Eigen::Index k = std::upper_bound(t.data(), t.data() + t.size(), s) - t.data() - 1;
+        k = std::clamp<Eigen::Index>(k, 0, t.size() - 2);
+        const double w = (s - t[k]) / (t[k + 1] - t[k]);
+        return (1 - w) * v.col(k) + w * v.col(k + 1);
+      };
+      guess.control = [fl, at](double tau) { return at(fl->controls, tau); };
+      guess.state = [fl, at](double tau) { return at(fl->states, tau); };
+      std::ostringstream s;
+      s << "stabilized pilot law (effectiveness per unit control, rows NR %/s, p q r deg/s^2, columns "
+           "collective lateral longitudinal pedal: "
+        << fl->effectiveness.format(Eigen::IOFormat(3, 0, " ", "; ")) << ")";
+      how = s.str();
+    } else if (it != nullptr) {
       Eigen::MatrixXd knots(p.num_controls(), 2);
       for (int j = 0; j < p.num_controls(); ++j) knots.row(j).setConstant(p.controls[static_cast<size_t>(j)].guess);
       const optim::ArcControl hold(0.0, m.final_time_guess_s, knots);
@@ -384,9 +442,6 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         st = flow.integrate_arc(x, hold, rq, &sol);
       }
       if (st.ok) {
-        const double target = std::isfinite(it->lower) && std::isfinite(it->upper) ? 0.5 * (it->lower + it->upper)
-                              : std::isfinite(it->lower)                           ? it->lower
-                                                                                   : it->upper;
         const double drop = sol.x_end[iz] - x[iz];  // > 0: the aircraft sank
         x[iz] = std::clamp(-(target + drop), -m.initial_height_upper_m, -m.initial_height_lower_m);
       } else {
@@ -397,7 +452,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     guess.initial_state = x;
     res.guess_initial_height_m = -x[iz];
     std::ostringstream s;
-    s << "guess: trim controls held, H(0) = " << -x[iz] << " m, T_f = " << m.final_time_guess_s << " s";
+    s << "guess: " << how << ", H(0) = " << -x[iz] << " m, T_f = " << m.final_time_guess_s << " s";
     say(s.str());
   }
 

@@ -78,6 +78,8 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(theta->upper, 10.0);
       }
       EXPECT_NE(Find(m.path, "NR_pct"), nullptr);
+      // Cold guesses: the upper branch and the fly-away from the stabilized pilot law.
+      EXPECT_EQ(m.guess_pilot, base == "rto_lower" ? Maneuver::GuessPilot::kHold : Maneuver::GuessPilot::kStabilized);
       EXPECT_EQ(m.method, optim::ShootingMethod::kSingleMultiple);
       EXPECT_EQ(m.aircraft.induced_power_factor, 1.09);  // fitted to the measured hover FM (file comment)
       // The live engine at its takeoff rating: the 825-shp interconnect limit (file comment).
@@ -115,6 +117,19 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   EXPECT_EQ(LoadManeuver(dir + "bfgs.yaml").hessian, optim::HessianApproximation::kDenseBfgs);
   EXPECT_EQ(LoadManeuver(dir + "ok.yaml").hessian, optim::HessianApproximation::kLimitedMemory);
   expect_error("hessian.yaml", base + controls + "solver: {hessian: exact}\n", "hessian");
+  // The cold guess's pilot law: degrees at the interface, the initial rotor speed by default.
+  std::ofstream(dir + "law.yaml") << base + controls +
+                                         "guess: {pilot: stabilized, pitch_change_deg: -8, flare_s: 3, flare_NR_pct: 86}\n";
+  const Maneuver law = LoadManeuver(dir + "law.yaml");
+  EXPECT_EQ(law.guess_pilot, Maneuver::GuessPilot::kStabilized);
+  EXPECT_NEAR(law.guess_law.pitch_change_rad, -8 * kDeg, 1e-12);
+  EXPECT_EQ(law.guess_law.flare_s, 3.0);
+  EXPECT_EQ(law.guess_law.flare_rotor_speed_pct, 86.0);
+  EXPECT_TRUE(std::isnan(law.guess_law.rotor_speed_target_pct));
+  EXPECT_EQ(LoadManeuver(dir + "ok.yaml").guess_pilot, Maneuver::GuessPilot::kHold);
+  expect_error("law_choice.yaml", base + controls + "guess: {pilot: autopilot}\n", "pilot");
+  expect_error("flare.yaml", base + controls + "guess: {pilot: stabilized, flare_s: 6}\n", "flare_s");  // > T_f guess 5 s
+  expect_error("law_key.yaml", base + controls + "guess: {pilot: stabilized, pitch_deg: 3}\n", "pitch_deg");
   expect_error("unknown_key.yaml", base + controls + "arc: 3\n", "arc");
   expect_error("unknown_quantity.yaml", base + controls + "terminal: {H_ft: {value: 3}}\n", "H_ft");
   expect_error("unknown_control.yaml", base + "controls: {throttle: {lower_pct: 0, upper_pct: 1, rate_weight: 1}}\n",

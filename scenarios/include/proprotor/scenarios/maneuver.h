@@ -20,6 +20,7 @@
 #include "proprotor/multibody/vehicle_config.h"
 #include "proprotor/optim/solver.h"
 #include "proprotor/scenarios/aircraft.h"
+#include "proprotor/scenarios/pilot_law.h"
 #include "proprotor/scenarios/trim.h"
 
 namespace proprotor::scenarios {
@@ -58,6 +59,12 @@ struct Maneuver {
   double initial_height_lower_m = 0.0;
   double initial_height_upper_m = 300.0;
   double final_time_guess_s = 5.0;
+  /// `guess.pilot`: how the cold guess flies (a previous solution overrides it). kHold: the trim
+  /// controls held; kStabilized: FlyPilotLaw (pilot_law.h), collective on rotor speed, sticks on
+  /// attitude (`guess.NR_pct`, `pitch_change_deg`, `flare_s`, `flare_NR_pct`, `flare_pitch_change_deg`).
+  enum class GuessPilot { kHold, kStabilized };
+  GuessPilot guess_pilot = GuessPilot::kHold;
+  PilotLawOptions guess_law;  ///< targets of kStabilized (gains: PilotLawOptions defaults)
   double final_time_lower_s = 1.0;
   double final_time_upper_s = 20.0;
   std::vector<ManeuverControl> controls;
