@@ -41,8 +41,9 @@ final_time:
   upper_s: 30
 # Guess: a stabilized pilot (scenarios/pilot_law.h) that holds the rotor speed with the
 # collective, noses down 8 deg to gain speed, and flares over the last 3 s (rotor speed spent to
-# 86 %, nose raised to +5 deg from the trim). Holding the trim controls instead left NR below its
-# floor and the barrier parameter grew to 10^3.7 in the first 15 iterations.
+# 86 %, nose raised to +5 deg from the trim): worst terminal row q(T_f) 4.7 deg/s, V_Z(T_f)
+# 4.25 m/s. Holding the trim controls: V_Z(T_f) 8.9 m/s, the attitude drifting (theta -8.4 deg),
+# and in the first 15 iterations from it the barrier parameter grew to 10^3.7.
 guess:
   pilot: stabilized
   pitch_change_deg: -8
