@@ -346,7 +346,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     p.controls.push_back(cs);
     // The controls are continuous through the failure: at t = 0 they are the trim's. Without this
     // row the first knot is free and the optimum steps the collective at the failure instant
-    // (57.7 -> 48 % in the hover RTO lower), which no pilot or actuator can do.
+    // (up from the 45.7 % trim to 48.2 % in the cold hover RTO lower), which no pilot or actuator can do.
     p.boundary_constraints.push_back({c.name, optim::BoundaryPoint::kInitial, cs.guess, cs.guess, cs.typical});
   }
   p.final_time.free = true;
