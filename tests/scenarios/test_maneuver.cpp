@@ -86,6 +86,19 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
       EXPECT_EQ(m.aircraft.propulsion.one_engine_inoperative_rating, multibody::EngineRating::kTakeoff);
     }
   }
+  // The ERICA-like comparison case: the rto_lower problem on the approximate vehicle, its live
+  // engine at the 30-s OEI (contingency) rating (file comment).
+  const Maneuver e = LoadManeuver(ManeuverPath("erica_rto_lower"));
+  const Maneuver x = LoadManeuver(ManeuverPath("rto_lower"));
+  EXPECT_NE(e.vehicle_file.find("erica.yaml"), std::string::npos);
+  EXPECT_EQ(e.aircraft.propulsion.one_engine_inoperative_rating, multibody::EngineRating::kContingency);
+  EXPECT_EQ(e.initial_height_sign, -1.0);
+  ASSERT_EQ(e.terminal.size(), x.terminal.size());
+  for (size_t i = 0; i < e.terminal.size(); ++i) {
+    EXPECT_EQ(e.terminal[i].quantity, x.terminal[i].quantity);
+    EXPECT_EQ(e.terminal[i].lower, x.terminal[i].lower);
+    EXPECT_EQ(e.terminal[i].upper, x.terminal[i].upper);
+  }
   // Units are converted once, at the interface: percent of travel and degrees.
   const Maneuver d = LoadManeuver(ManeuverPath("rto_upper_dnac"));
   EXPECT_NEAR(d.controls.back().lower, 60 * kDeg, 1e-12);
