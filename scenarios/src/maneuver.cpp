@@ -371,6 +371,14 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   optim::InitialGuess guess;
   if (previous != nullptr) {
     guess = optim::guess_from(*previous);
+    // A helicopter-mode solution warm-starts the DNAC variant with the nacelle held at its trim
+    // value: that flight is feasible for DNAC too, so DNAC starts from the helicopter optimum.
+    const Eigen::Index nu = p.num_controls();
+    if (guess.knot_values.rows() == nu - 1 && p.controls.back().name == "nacelle") {
+      guess.knot_values.conservativeResize(nu, Eigen::NoChange);
+      guess.knot_values.row(nu - 1).setConstant(p.controls.back().guess);
+      say("guess: the previous solution has no nacelle control; nacelle held at the trim's");
+    }
   } else {
     guess.final_time = m.final_time_guess_s;
     Eigen::VectorXd x = x0;

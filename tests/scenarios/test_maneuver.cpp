@@ -268,6 +268,28 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
   EXPECT_GT(r.initial_height_m, r.guess_initial_height_m + 0.5);
   // Rotor speed spent on the final sink rate: NR ends below where it started.
   EXPECT_LT(NR.back(), NR.front() - 1.0) << "the landing should spend rotor speed";
+  // DNAC warm-started from this helicopter-mode solution: the nacelle joins as a control held at
+  // the trim's 90 deg, so the starting point is the same flight (same H(0), same bounds met).
+  // Zero iterations: only the starting point is evaluated.
+  {
+    std::ifstream in(dir + "reduced_rto.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string y = text.str();
+    y.replace(y.find("max_iterations: 80"), 18, "max_iterations: 0");
+    y.replace(y.find("controls:\n"), 10, "controls:\n  nacelle: {lower_deg: 60, upper_deg: 95, rate_weight: 1.0}\n");
+    std::ofstream(dir + "reduced_rto_dnac.yaml") << y;
+    const Maneuver d = LoadManeuver(dir + "reduced_rto_dnac.yaml");
+    ASSERT_EQ(d.controls.size(), 2u);
+    const ManeuverResult rd = SolveManeuver(LoadVehicle(d.vehicle_file), d, &r.solve);
+    EXPECT_NEAR(rd.initial_height_m, r.initial_height_m, 1e-9);
+    ASSERT_EQ(rd.rows.rows(), r.rows.rows());
+    // The same flight, nacelle column included, to rounding (the constant nacelle spline is summed
+    // from knot weights; 4.9e-8 absolute in the power columns of ~1e6 W was seen).
+    const Eigen::ArrayXXd scale = r.rows.cwiseAbs().array().max(1.0);
+    EXPECT_LT(((rd.rows - r.rows).cwiseAbs().array() / scale).maxCoeff(), 1e-9);
+    EXPECT_LE(rd.history_violation, tol);
+  }
   validation::ReportValidation("reduced hover RTO (collective only, T_f 3 s): max H(0), m",
                                validation::Format("%.2f", r.initial_height_m),
                                validation::Format("%.2f", r.guess_initial_height_m), "> fixed-control start + 0.5 m",
