@@ -18,10 +18,10 @@ int IndexOf(const std::vector<std::string>& names, const std::string& name, cons
   return static_cast<int>(it - names.begin());
 }
 
-// Integrates [t0, t1] with the control linear from ua to ub; on success *x is the end state and
-// *y the outputs there.
+// Integrates [t0, t1] with the control linear from ua to ub; on success *x is the end state, *y
+// the outputs there and *y_start (if not null) the outputs at t0.
 optim::FlowStatus Segment(optim::FlowMap& flow, double t0, double t1, const Eigen::VectorXd& ua, const Eigen::VectorXd& ub,
-                          Eigen::VectorXd* x, Eigen::VectorXd* y) {
+                          Eigen::VectorXd* x, Eigen::VectorXd* y, Eigen::VectorXd* y_start = nullptr) {
   Eigen::MatrixXd knots(ua.size(), 2);
   knots.col(0) = ua;
   knots.col(1) = ub;
@@ -34,6 +34,7 @@ optim::FlowStatus Segment(optim::FlowMap& flow, double t0, double t1, const Eige
   if (st.ok) {
     *x = sol.x_end;
     *y = sol.sampled_outputs.col(1);
+    if (y_start != nullptr) *y_start = sol.sampled_outputs.col(0);
   }
   return st;
 }
@@ -59,8 +60,8 @@ PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, cons
   PilotLawFlight f;
   // 1. Identification.
   const double T = o.identification_time_s;
-  Eigen::VectorXd xb = x0, yb;
-  optim::FlowStatus st = Segment(flow, 0.0, T, u0, u0, &xb, &yb);
+  Eigen::VectorXd xb = x0, yb, y;  // y: outputs at t = 0
+  optim::FlowStatus st = Segment(flow, 0.0, T, u0, u0, &xb, &yb, &y);
   if (!st.ok) {
     f.message = "identification flight with the starting controls failed: " + st.message;
     return f;
@@ -92,24 +93,7 @@ PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, cons
   f.time_s.resize(n + 1);
   f.controls.resize(nu, n + 1);
   f.states.resize(x0.size(), n + 1);
-  Eigen::VectorXd x = x0, u = u0, y;
-  {  // outputs at t = 0
-    Eigen::VectorXd xs = x0;
-    optim::ArcRequest rq;
-    rq.t_start = 0.0;
-    rq.t_end = dt;
-    rq.sample_times = {0.0};
-    optim::ArcSolution sol;
-    Eigen::MatrixXd knots(nu, 2);
-    knots.col(0) = u0;
-    knots.col(1) = u0;
-    st = flow.integrate_arc(xs, optim::ArcControl(0.0, dt, knots), rq, &sol);
-    if (!st.ok) {
-      f.message = st.message;
-      return f;
-    }
-    y = sol.sampled_outputs.col(0);
-  }
+  Eigen::VectorXd x = x0, u = u0;
   f.outputs.resize(y.size(), n + 1);
   constexpr double kDegPerRad = 180.0 / M_PI;
   const double nr0 = std::isnan(o.rotor_speed_target_pct) ? y[rate[0]] : o.rotor_speed_target_pct;
