@@ -19,9 +19,9 @@
 ///     give u = clamp(u0 + B^-1 a) at the end of the interval; the control is linear in between
 ///     (continuous, u(0) = u0), as a pilot moves the controls. The targets: roll level, the
 ///     pitch at its start value plus pitch_change_rad, the rotor speed at rotor_speed_target_pct;
-///     over the first 3/4 of the last flare_s seconds both go to the flare targets along a smooth step
-///     (3 s^2 - 2 s^3), then hold (a landing flare:
-///     rotor speed spent through the collective to cut the sink rate, the nose raised).
+///     over the first 3/4 of the last flare_s seconds both go to the flare targets along a
+///     smooth step (3 s^2 - 2 s^3), then hold (a landing flare: rotor speed spent through the
+///     collective to cut the sink rate, the nose raised).
 /// Only for guesses: the law ignores the maneuver's constraints, and its flight need not be
 /// feasible.
 #include <cmath>
