@@ -125,10 +125,10 @@ PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, cons
     Eigen::VectorXd un = u0;
     for (int j = 0; j < 4; ++j) un[ch[j]] += du[j];
     un = un.cwiseMax(u_lower).cwiseMin(u_upper);
-    st = Segment(flow, k * dt, (k + 1) * dt, u, un, &x, &y);
+    st = Segment(flow, t, t + dt, u, un, &x, &y);
     if (!st.ok) {
       std::ostringstream s;
-      s << "the pilot-law flight stopped at t = " << k * dt << " s: " << st.message;
+      s << "the pilot-law flight stopped at t = " << t << " s: " << st.message;
       f.message = s.str();
       f.time_s.conservativeResize(k + 1);
       f.controls.conservativeResize(Eigen::NoChange, k + 1);

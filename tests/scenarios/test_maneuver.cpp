@@ -285,7 +285,7 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
     EXPECT_NEAR(rd.initial_height_m, r.initial_height_m, 1e-9);
     ASSERT_EQ(rd.rows.rows(), r.rows.rows());
     // The same flight, nacelle column included, to rounding (the constant nacelle spline is summed
-    // from knot weights; 4.9e-8 absolute in the power columns of ~1e6 W was seen).
+    // from knot weights): 4.9e-8 was the largest absolute difference seen, in columns up to ~1e6.
     const Eigen::ArrayXXd scale = r.rows.cwiseAbs().array().max(1.0);
     EXPECT_LT(((rd.rows - r.rows).cwiseAbs().array() / scale).maxCoeff(), 1e-9);
     EXPECT_LE(rd.history_violation, tol);

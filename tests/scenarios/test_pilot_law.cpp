@@ -56,7 +56,7 @@ TEST(PilotLaw, IdentifiesTheEffectivenessAndHoldsItsTargetsAgainstADisturbance) 
   EXPECT_EQ(f.time_s.size(), 401);
   EXPECT_TRUE(f.controls.col(0).isApprox(u0, 0.0));
   // After 20 s (closed-loop poles: NR a double pole at -w_N/2 = -0.5 /s; attitude
-  // s^3 + 2.4 s^2 + 2.25 s + 0.84, slowest about -0.6 /s; yaw s^2 + 2.4 s + 0.5625, -0.26 /s)
+  // s^3 + 2.4 s^2 + 2.25 s + 0.84, slowest -0.71 +- 0.59i /s; yaw s^2 + 2.4 s + 0.5625, -0.26 /s)
   // the integral terms have removed the disturbance's offsets: NR at the initial 98 %, theta at
   // -0.3 - 5 deg, phi level, r = 0.
   const Eigen::VectorXd y = f.outputs.col(f.outputs.cols() - 1);
