@@ -1,6 +1,7 @@
 #include "proprotor/optim/bfgs.h"
 
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace proprotor::optim {
@@ -9,6 +10,18 @@ DampedBfgs::DampedBfgs(Eigen::VectorXd scale) : d_(std::move(scale)) {
   if (!(d_.size() > 0 && d_.allFinite() && d_.minCoeff() > 0))
     throw std::invalid_argument("DampedBfgs: scale must be non-empty, finite and > 0");
   b_ = Eigen::MatrixXd::Identity(d_.size(), d_.size());
+}
+
+DampedBfgs::DampedBfgs(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian) : DampedBfgs(std::move(scale)) {
+  if (hessian.rows() != d_.size() || hessian.cols() != d_.size() || !hessian.allFinite())
+    throw std::invalid_argument("DampedBfgs: the start Hessian must be finite and " + std::to_string(d_.size()) +
+                                " x " + std::to_string(d_.size()));
+  const Eigen::VectorXd inv = d_.cwiseInverse();
+  b_ = inv.asDiagonal() * hessian * inv.asDiagonal();
+  b_ = 0.5 * (b_ + b_.transpose());
+  if (Eigen::LLT<Eigen::MatrixXd>(b_).info() != Eigen::Success)
+    throw std::invalid_argument("DampedBfgs: the start Hessian is not positive definite");
+  warm_ = true;
 }
 
 bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& y_unscaled) {
@@ -21,7 +34,7 @@ bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd
   const double ss = s.squaredNorm();
   if (!(ss > 0)) return false;
   const double sy = s.dot(y);
-  if (updates_ == 0 && sy > 0) b_ *= y.squaredNorm() / sy;
+  if (updates_ == 0 && !warm_ && sy > 0) b_ *= y.squaredNorm() / sy;
   const Eigen::VectorXd bs = b_ * s;
   const double sbs = s.dot(bs);
   if (!(sbs > 0)) return false;

@@ -210,7 +210,9 @@ class ShootingNlp : public Ipopt::TNLP {
     };
     if (!bfgs_) {
       const Eigen::VectorXd typical = tr_->variable_typical();
-      bfgs_ = std::make_unique<DampedBfgs>(typical.cwiseInverse());
+      bfgs_ = options_.warm_start_hessian.size() > 0
+                  ? std::make_unique<DampedBfgs>(typical.cwiseInverse(), options_.warm_start_hessian)
+                  : std::make_unique<DampedBfgs>(typical.cwiseInverse());
     } else if (jac_z_ != bfgs_z_) {
       bfgs_->Update(jac_z_ - bfgs_z_, lagrangian_gradient(grad_, jac_) - lagrangian_gradient(bfgs_grad_, bfgs_jac_));
     }
@@ -260,6 +262,7 @@ class ShootingNlp : public Ipopt::TNLP {
   std::string last_failure_;
   Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_;
   double obj_final_ = 0;
+  Eigen::MatrixXd hessian() const { return bfgs_ ? bfgs_->Hessian() : Eigen::MatrixXd(); }
 
  private:
   bool dense_hessian() const { return options_.hessian == HessianApproximation::kDenseBfgs; }
@@ -324,6 +327,12 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
         std::to_string(tr.num_constraints()) + " constraints, " +
         std::to_string(tr.num_variables()) + " variables); reuse them only with the same method "
         "and problem");
+  const Eigen::Index nv = tr.num_variables();
+  if (options.warm_start_hessian.size() > 0 &&
+      (options.hessian != HessianApproximation::kDenseBfgs || options.warm_start_hessian.rows() != nv ||
+       options.warm_start_hessian.cols() != nv))
+    throw std::invalid_argument("SolverOptions: a warm-start Hessian needs the dense BFGS and " + std::to_string(nv) +
+                                " x " + std::to_string(nv) + " (the NLP's variables)");
   result.wall_seconds.setup = seconds_since(t_start);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -343,9 +352,19 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   opt->SetNumericValue("constr_viol_tol", options.constraint_tolerance);
   opt->SetStringValue("nlp_scaling_method", options.user_scaling ? "user-scaling" : "none");
   if (warm) {
+    // Start at the previous point and multipliers, nearly as they are, and with a barrier
+    // parameter of their size: with Ipopt's cold mu_init (0.1) the first iterations push the
+    // iterates back into the interior (continuing the hover RTO upper from its time-limit point
+    // climbed from 43.1 to 44.9 m before it was stopped). The cold runs ended with mu at its
+    // 1e-11 floor; 1e-6 starts well below the cold 0.1 and the adaptive update follows the
+    // complementarity of the warm multipliers from there.
     opt->SetStringValue("warm_start_init_point", "yes");
     opt->SetNumericValue("warm_start_bound_push", 1e-9);
+    opt->SetNumericValue("warm_start_bound_frac", 1e-9);
+    opt->SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    opt->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
     opt->SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    opt->SetNumericValue("mu_init", 1e-6);
   }
   // Unknown or out-of-range pass-through options are user errors: reject them before solving.
   for (const auto& kv : options.ipopt_string_options)
@@ -409,6 +428,7 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     result.lower_bound_multipliers = nlp->zl_final_;
     result.upper_bound_multipliers = nlp->zu_final_;
   }
+  result.hessian = nlp->hessian();
   result.final_time = tr.final_time(z);
   result.knot_values = tr.knot_values(z);
   result.knot_tau = tr.knot_tau();

@@ -483,6 +483,27 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.ipopt_numeric_options["acceptable_obj_change_tol"] = m.acceptable_objective_change;
   so.ipopt_integer_options["acceptable_iter"] = 3;
   so.print_level = log != nullptr ? 5 : 0;
+  if (previous != nullptr) {
+    // A solution of the same NLP (method, discretization, constraints) also hands over Ipopt's
+    // multipliers and the BFGS matrix; otherwise (another method, the DNAC variant) only the point.
+    optim::TranscriptionOptions one = so.derivatives;
+    one.num_threads = 1;  // only its sizes are needed
+    const optim::ShootingTranscription shape(p, flow, m.method, one);
+    const bool same = previous->method == m.method && previous->constraint_multipliers.size() == shape.num_constraints() &&
+                      previous->lower_bound_multipliers.size() == shape.num_variables() &&
+                      previous->upper_bound_multipliers.size() == shape.num_variables();
+    if (same) {
+      so.warm_start_constraint_multipliers = previous->constraint_multipliers;
+      so.warm_start_lower_bound_multipliers = previous->lower_bound_multipliers;
+      so.warm_start_upper_bound_multipliers = previous->upper_bound_multipliers;
+      if (m.hessian == optim::HessianApproximation::kDenseBfgs && previous->hessian.rows() == shape.num_variables())
+        so.warm_start_hessian = previous->hessian;
+    }
+    say(std::string("guess: previous solution, ") +
+        (!same ? "point only (its multipliers are for another NLP or absent)"
+               : so.warm_start_hessian.size() > 0 ? "with its multipliers and BFGS matrix"
+                                                  : "with its multipliers"));
+  }
   {
     std::ostringstream s;
     s << "optimize " << m.name << ": " << optim::to_string(m.method) << ", " << m.arcs << " arcs x " << m.knots_per_arc
@@ -606,6 +627,15 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
                           {"initial_state", std::vector<double>(s.initial_state.data(), s.initial_state.data() + s.initial_state.size())},
                           {"knot_values", MatrixJson(s.knot_values)},
                           {"node_states", MatrixJson(s.node_states)}};
+    // Ipopt's multipliers and the dense BFGS matrix, so that a --guess run of the same problem
+    // continues the solve instead of restarting the barrier and the Hessian.
+    auto vec = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+    if (s.constraint_multipliers.size() > 0) {
+      sol["constraint_multipliers"] = vec(s.constraint_multipliers);
+      sol["lower_bound_multipliers"] = vec(s.lower_bound_multipliers);
+      sol["upper_bound_multipliers"] = vec(s.upper_bound_multipliers);
+    }
+    if (s.hessian.size() > 0) sol["hessian"] = MatrixJson(s.hessian);
     std::ofstream(dir + "/solution.json") << sol.dump() << '\n';
     written.push_back(dir + "/solution.json");
   }
@@ -633,6 +663,17 @@ optim::SolveResult ReadManeuverSolution(const std::string& path) {
     s.initial_state = Eigen::Map<const Eigen::VectorXd>(x0.data(), static_cast<Eigen::Index>(x0.size()));
     s.knot_values = MatrixFromJson(j.at("knot_values"));
     s.node_states = MatrixFromJson(j.at("node_states"));
+    if (j.contains("method")) s.method = MethodFromName(j.at("method").get<std::string>());
+    auto vec = [&](const char* key) {
+      const std::vector<double> v = j.at(key).get<std::vector<double>>();
+      return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+    };
+    if (j.contains("constraint_multipliers")) {
+      s.constraint_multipliers = vec("constraint_multipliers");
+      s.lower_bound_multipliers = vec("lower_bound_multipliers");
+      s.upper_bound_multipliers = vec("upper_bound_multipliers");
+    }
+    if (j.contains("hessian")) s.hessian = MatrixFromJson(j.at("hessian"));
   } catch (const std::exception& e) {
     throw InputError(path, "", 0, 0, std::string("not a solution.json written by proprotor optimize (") + e.what() + ")");
   }

@@ -57,6 +57,26 @@ TEST(DampedBfgs, DampingKeepsPositiveDefiniteOnNegativeCurvature) {
   EXPECT_THROW(DampedBfgs(Eigen::Vector2d(1, 0)), std::invalid_argument);
 }
 
+// A warm start from a previous matrix: Hessian() returns it unchanged, the first pair updates it
+// without the identity's y'y/s'y rescaling (so B+ s = y still holds), and a mis-sized, non-finite
+// or indefinite start is rejected.
+TEST(DampedBfgs, WarmStartKeepsTheGivenMatrix) {
+  const Eigen::VectorXd scale = (Eigen::VectorXd(2) << 2.0, 0.5).finished();
+  Eigen::MatrixXd H0(2, 2);
+  H0 << 4.0, 0.3, 0.3, 0.2;
+  DampedBfgs b(scale, H0);
+  EXPECT_LT((b.Hessian() - H0).norm(), 1e-14 * H0.norm());
+  const Eigen::Vector2d s(0.1, -0.2), y(0.5, -0.1);
+  ASSERT_TRUE(b.Update(s, y));
+  EXPECT_LT((b.Hessian() * s - y).norm(), 1e-12 * y.norm());
+  EXPECT_EQ(b.updates(), 1);
+  EXPECT_THROW(DampedBfgs(scale, Eigen::MatrixXd::Identity(3, 3)), std::invalid_argument);
+  EXPECT_THROW(DampedBfgs(scale, -H0), std::invalid_argument);
+  Eigen::MatrixXd bad = H0;
+  bad(0, 1) = std::nan("");
+  EXPECT_THROW(DampedBfgs(scale, bad), std::invalid_argument);
+}
+
 // The validation problems of test_validation.cpp solved with the dense BFGS Hessian reach the
 // same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method.
 TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {

@@ -84,6 +84,29 @@ TEST(Solver, WarmStartFromPreviousSolution) {
   EXPECT_NEAR(seeded.objective, cold.objective, 1e-8);
   std::printf("[warm start] cold %d iterations, warm %d, DSS seeded by DMS %d\n", cold.iterations,
               warm.iterations, seeded.iterations);
+  // With the dense BFGS the matrix comes back too (n x n, symmetric) and, handed over with the
+  // multipliers, the warm solve ends at the same optimum.
+  SolverOptions d;
+  d.method = ShootingMethod::kMultiple;
+  d.hessian = HessianApproximation::kDenseBfgs;
+  SolveResult dcold = solve(p.ocp, *p.flow, d);
+  ASSERT_TRUE(dcold.success()) << dcold.message;
+  ASSERT_EQ(dcold.hessian.rows(), dcold.num_variables);
+  ASSERT_EQ(dcold.hessian.cols(), dcold.num_variables);
+  EXPECT_LT((dcold.hessian - dcold.hessian.transpose()).norm(), 1e-12 * dcold.hessian.norm());
+  EXPECT_EQ(cold.hessian.size(), 0);  // L-BFGS: no matrix
+  d.warm_start_constraint_multipliers = dcold.constraint_multipliers;
+  d.warm_start_lower_bound_multipliers = dcold.lower_bound_multipliers;
+  d.warm_start_upper_bound_multipliers = dcold.upper_bound_multipliers;
+  d.warm_start_hessian = dcold.hessian;
+  SolveResult dwarm = solve(p.ocp, *p.flow, d, guess_from(dcold));
+  ASSERT_TRUE(dwarm.success()) << dwarm.message;
+  EXPECT_NEAR(dwarm.objective, dcold.objective, 1e-8);
+  EXPECT_LT(dwarm.iterations, dcold.iterations / 2) << dcold.iterations;
+  std::printf("[warm start] dense BFGS: cold %d iterations, warm with multipliers and matrix %d\n",
+              dcold.iterations, dwarm.iterations);
+  d.warm_start_hessian = Eigen::MatrixXd::Identity(2, 2);  // not the NLP's size
+  EXPECT_THROW(solve(p.ocp, *p.flow, d), std::invalid_argument);
   // Mis-sized multipliers are rejected before solving.
   s.warm_start_constraint_multipliers = cold.constraint_multipliers;
   s.warm_start_lower_bound_multipliers = Eigen::VectorXd::Zero(1);

@@ -290,6 +290,29 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
     EXPECT_LT(((rd.rows - r.rows).cwiseAbs().array() / scale).maxCoeff(), 1e-9);
     EXPECT_LE(rd.history_violation, tol);
   }
+  // Continuing from solution.json (what `--guess` and the H-V sweep do): the file carries Ipopt's
+  // multipliers (and the dense BFGS matrix, when there is one) at full precision, and the warm
+  // solve of the same problem stays at the optimum instead of restarting the barrier.
+  {
+    const optim::SolveResult back = ReadManeuverSolution(dir + "solution.json");
+    EXPECT_EQ(back.method, r.solve.method);
+    ASSERT_EQ(back.constraint_multipliers.size(), r.solve.constraint_multipliers.size());
+    EXPECT_EQ(back.constraint_multipliers, r.solve.constraint_multipliers);
+    EXPECT_EQ(back.lower_bound_multipliers, r.solve.lower_bound_multipliers);
+    EXPECT_EQ(back.upper_bound_multipliers, r.solve.upper_bound_multipliers);
+    EXPECT_EQ(back.hessian.size(), 0);  // this problem uses Ipopt's L-BFGS
+    ManeuverResult with_matrix = r;
+    with_matrix.solve.hessian = Eigen::MatrixXd::Identity(3, 3) * 0.1 + Eigen::MatrixXd::Constant(3, 3, 1.0 / 3.0);
+    WriteManeuverResult(dir + "with_matrix/", LoadVehicle(m.vehicle_file), m, with_matrix);
+    EXPECT_EQ(ReadManeuverSolution(dir + "with_matrix/solution.json").hessian, with_matrix.solve.hessian);
+    const ManeuverResult w = SolveManeuver(LoadVehicle(m.vehicle_file), m, &back);
+    ASSERT_TRUE(w.solve.success()) << w.solve.brief_report();
+    // H(0) moves with H(T_f) one to one, which each solve meets to the 1e-3 m constraint tolerance.
+    EXPECT_NEAR(w.initial_height_m, r.initial_height_m, 2 * tol);
+    EXPECT_LT(w.solve.iterations, r.solve.iterations / 2) << "cold " << r.solve.iterations;
+    std::printf("[reduced RTO] cold %d iterations, H(0) %.4f m; warm from solution.json %d iterations, %.4f m\n",
+                r.solve.iterations, r.initial_height_m, w.solve.iterations, w.initial_height_m);
+  }
   validation::ReportValidation("reduced hover RTO (collective only, T_f 3 s): max H(0), m",
                                validation::Format("%.2f", r.initial_height_m),
                                validation::Format("%.2f", r.guess_initial_height_m), "> fixed-control start + 0.5 m",

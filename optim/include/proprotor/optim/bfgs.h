@@ -17,6 +17,12 @@ class DampedBfgs {
   ///        (Ipopt's user scaling), where its identity start is meaningful.
   explicit DampedBfgs(Eigen::VectorXd scale);
 
+  /// Starts from a previous approximation instead of the identity (a warm start): @p hessian is
+  /// an unscaled Hessian as returned by Hessian(), symmetric positive definite, of the size of
+  /// @p scale. The first pair then updates it without the identity rescaling.
+  /// @throws std::invalid_argument if it is mis-sized, not finite or not positive definite.
+  DampedBfgs(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian);
+
   /// Records the step s = z_new - z_old and the change y of the Lagrangian gradient between the
   /// two points (same multipliers), both unscaled. The first accepted pair first rescales the
   /// identity start by y'y / s'y (N&W eq. 6.20) when s'y > 0. Steps with s = 0 are ignored.
@@ -35,6 +41,7 @@ class DampedBfgs {
   Eigen::MatrixXd b_;  // scaled-variable matrix
   int updates_ = 0;
   int damped_ = 0;
+  bool warm_ = false;  // started from a given matrix: no identity rescaling
 };
 
 }  // namespace proprotor::optim

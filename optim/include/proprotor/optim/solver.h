@@ -41,6 +41,9 @@ struct SolverOptions {
   Eigen::VectorXd warm_start_constraint_multipliers;
   Eigen::VectorXd warm_start_lower_bound_multipliers;
   Eigen::VectorXd warm_start_upper_bound_multipliers;
+  /// Start of the dense BFGS (kDenseBfgs) instead of the identity: SolveResult::hessian of a
+  /// previous solve of the same NLP (n x n, unscaled); empty = identity start.
+  Eigen::MatrixXd warm_start_hessian;
 
   /// Empty string if valid, else what is wrong.
   std::string validate() const;
@@ -101,6 +104,9 @@ struct SolveResult {
   Eigen::VectorXd constraint_multipliers;
   Eigen::VectorXd lower_bound_multipliers;
   Eigen::VectorXd upper_bound_multipliers;
+  /// kDenseBfgs: the BFGS approximation of the Lagrangian Hessian at the end (n x n, unscaled),
+  /// for SolverOptions::warm_start_hessian; empty otherwise.
+  Eigen::MatrixXd hessian;
 
   /// True for kConverged or kAcceptable.
   bool success() const {
