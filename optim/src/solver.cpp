@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -304,6 +305,65 @@ class ShootingNlp : public Ipopt::TNLP {
 
 }  // namespace
 
+std::string carry_warm_start(const SolveResult& previous, const OptimalControlProblem& problem, const FlowMap& flow,
+                             SolverOptions* options) {
+  TranscriptionOptions one = options->derivatives;
+  one.num_threads = 1;  // only names, sizes and scales are needed
+  const ShootingTranscription tr(problem, flow, options->method, one);
+  const int n = tr.num_variables(), m = tr.num_constraints();
+  if (previous.method != options->method) return "nothing carried: the previous solve used another method";
+  if (previous.constraint_multipliers.size() == 0 || previous.variable_names.empty())
+    return "nothing carried: the previous solve has no multipliers or names";
+  const Eigen::VectorXd tau = tr.knot_tau();
+  if (previous.knot_tau.size() != tau.size() || (previous.knot_tau - tau).cwiseAbs().maxCoeff() > 1e-12 ||
+      previous.node_states.cols() != problem.num_arcs + 1)
+    return "nothing carried: the previous solve has another knot or node grid";
+  auto index = [](const std::vector<std::string>& names) {
+    std::map<std::string, int> at;
+    for (size_t i = 0; i < names.size(); ++i) at[names[i]] = static_cast<int>(i);
+    return at;
+  };
+  const std::map<std::string, int> pv = index(previous.variable_names), pc = index(previous.constraint_names);
+  std::vector<int> from_v(static_cast<size_t>(n), -1);
+  int nv = 0, nc = 0;
+  options->warm_start_constraint_multipliers = Eigen::VectorXd::Zero(m);
+  options->warm_start_lower_bound_multipliers = Eigen::VectorXd::Zero(n);
+  options->warm_start_upper_bound_multipliers = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < m; ++i)
+    if (const auto it = pc.find(tr.constraint_name(i)); it != pc.end())
+      options->warm_start_constraint_multipliers(i) = previous.constraint_multipliers(it->second), ++nc;
+  for (int j = 0; j < n; ++j)
+    if (const auto it = pv.find(tr.variable_name(j)); it != pv.end()) {
+      from_v[static_cast<size_t>(j)] = it->second;
+      options->warm_start_lower_bound_multipliers(j) = previous.lower_bound_multipliers(it->second);
+      options->warm_start_upper_bound_multipliers(j) = previous.upper_bound_multipliers(it->second);
+      ++nv;
+    }
+  std::ostringstream say;
+  say << "multipliers of " << nc << "/" << m << " constraints and " << nv << "/" << n << " variables";
+  if (options->hessian == HessianApproximation::kDenseBfgs && previous.hessian.rows() == static_cast<Eigen::Index>(previous.variable_names.size())) {
+    // Carried entries as they are; a new variable gets the mean carried diagonal in the scaled
+    // variables (1/typical), i.e. a curvature of the same size as its neighbours'.
+    const Eigen::VectorXd typ = tr.variable_typical();
+    double mean = 0;
+    for (int j = 0; j < n; ++j)
+      if (const int a = from_v[static_cast<size_t>(j)]; a >= 0) mean += previous.hessian(a, a) * typ(j) * typ(j) / nv;
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);
+    for (int j = 0; j < n; ++j) {
+      const int a = from_v[static_cast<size_t>(j)];
+      if (a < 0) {
+        h(j, j) = mean / (typ(j) * typ(j));
+        continue;
+      }
+      for (int k = 0; k < n; ++k)
+        if (const int b = from_v[static_cast<size_t>(k)]; b >= 0) h(j, k) = previous.hessian(a, b);
+    }
+    options->warm_start_hessian = h;
+    say << ", BFGS matrix";
+  }
+  return say.str();
+}
+
 SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
                   const SolverOptions& options, const InitialGuess& guess) {
   const auto t_start = Clock::now();
@@ -429,6 +489,8 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     result.upper_bound_multipliers = nlp->zu_final_;
   }
   result.hessian = nlp->hessian();
+  for (int j = 0; j < tr.num_variables(); ++j) result.variable_names.push_back(tr.variable_name(j));
+  for (int i = 0; i < tr.num_constraints(); ++i) result.constraint_names.push_back(tr.constraint_name(i));
   result.final_time = tr.final_time(z);
   result.knot_values = tr.knot_values(z);
   result.knot_tau = tr.knot_tau();

@@ -241,6 +241,13 @@ class Sweep {
           continue;
         }
         ++running_;
+        // A point stopped by its time or iteration limit continues from where it stopped (its own
+        // solution.json, multipliers and BFGS matrix included), not from the neighbour again.
+        if (done && (done->status == "time_limit" || done->status == "iteration_limit") &&
+            std::filesystem::exists(point_dir + "/solution.json")) {
+          previous = ReadManeuverSolution(point_dir + "/solution.json");
+          out_ << "hv: " << tag.str() << " continues from its " << done->status << " point\n" << std::flush;
+        }
       }
       m.trim.speed_mps = v * kKnot;
       HvRow row;

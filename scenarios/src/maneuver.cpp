@@ -483,27 +483,9 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.ipopt_numeric_options["acceptable_obj_change_tol"] = m.acceptable_objective_change;
   so.ipopt_integer_options["acceptable_iter"] = 3;
   so.print_level = log != nullptr ? 5 : 0;
-  if (previous != nullptr) {
-    // A solution of the same NLP (method, discretization, constraints) also hands over Ipopt's
-    // multipliers and the BFGS matrix; otherwise (another method, the DNAC variant) only the point.
-    optim::TranscriptionOptions one = so.derivatives;
-    one.num_threads = 1;  // only its sizes are needed
-    const optim::ShootingTranscription shape(p, flow, m.method, one);
-    const bool same = previous->method == m.method && previous->constraint_multipliers.size() == shape.num_constraints() &&
-                      previous->lower_bound_multipliers.size() == shape.num_variables() &&
-                      previous->upper_bound_multipliers.size() == shape.num_variables();
-    if (same) {
-      so.warm_start_constraint_multipliers = previous->constraint_multipliers;
-      so.warm_start_lower_bound_multipliers = previous->lower_bound_multipliers;
-      so.warm_start_upper_bound_multipliers = previous->upper_bound_multipliers;
-      if (m.hessian == optim::HessianApproximation::kDenseBfgs && previous->hessian.rows() == shape.num_variables())
-        so.warm_start_hessian = previous->hessian;
-    }
-    say(std::string("guess: previous solution, ") +
-        (!same ? "point only (its multipliers are for another NLP or absent)"
-               : so.warm_start_hessian.size() > 0 ? "with its multipliers and BFGS matrix"
-                                                  : "with its multipliers"));
-  }
+  // A previous solution on the same grid also hands over Ipopt's multipliers and the BFGS matrix,
+  // matched by name (so also to the DNAC variant, whose nacelle rows start from zero).
+  if (previous != nullptr) say("guess: previous solution; " + optim::carry_warm_start(*previous, p, flow, &so));
   {
     std::ostringstream s;
     s << "optimize " << m.name << ": " << optim::to_string(m.method) << ", " << m.arcs << " arcs x " << m.knots_per_arc
@@ -636,6 +618,9 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
       sol["upper_bound_multipliers"] = vec(s.upper_bound_multipliers);
     }
     if (s.hessian.size() > 0) sol["hessian"] = MatrixJson(s.hessian);
+    sol["knot_tau"] = vec(s.knot_tau);
+    sol["variable_names"] = s.variable_names;
+    sol["constraint_names"] = s.constraint_names;
     std::ofstream(dir + "/solution.json") << sol.dump() << '\n';
     written.push_back(dir + "/solution.json");
   }
@@ -674,6 +659,11 @@ optim::SolveResult ReadManeuverSolution(const std::string& path) {
       s.upper_bound_multipliers = vec("upper_bound_multipliers");
     }
     if (j.contains("hessian")) s.hessian = MatrixFromJson(j.at("hessian"));
+    if (j.contains("knot_tau")) s.knot_tau = vec("knot_tau");
+    if (j.contains("variable_names")) {
+      s.variable_names = j.at("variable_names").get<std::vector<std::string>>();
+      s.constraint_names = j.at("constraint_names").get<std::vector<std::string>>();
+    }
   } catch (const std::exception& e) {
     throw InputError(path, "", 0, 0, std::string("not a solution.json written by proprotor optimize (") + e.what() + ")");
   }

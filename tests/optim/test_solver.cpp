@@ -95,16 +95,29 @@ TEST(Solver, WarmStartFromPreviousSolution) {
   ASSERT_EQ(dcold.hessian.cols(), dcold.num_variables);
   EXPECT_LT((dcold.hessian - dcold.hessian.transpose()).norm(), 1e-12 * dcold.hessian.norm());
   EXPECT_EQ(cold.hessian.size(), 0);  // L-BFGS: no matrix
-  d.warm_start_constraint_multipliers = dcold.constraint_multipliers;
-  d.warm_start_lower_bound_multipliers = dcold.lower_bound_multipliers;
-  d.warm_start_upper_bound_multipliers = dcold.upper_bound_multipliers;
-  d.warm_start_hessian = dcold.hessian;
+  // carry_warm_start on the same NLP hands over everything as it is (names match one to one).
+  EXPECT_EQ(carry_warm_start(dcold, p.ocp, *p.flow, &d),
+            "multipliers of " + std::to_string(dcold.num_constraints) + "/" + std::to_string(dcold.num_constraints) +
+                " constraints and " + std::to_string(dcold.num_variables) + "/" + std::to_string(dcold.num_variables) +
+                " variables, BFGS matrix");
+  EXPECT_EQ(d.warm_start_constraint_multipliers, dcold.constraint_multipliers);
+  EXPECT_EQ(d.warm_start_lower_bound_multipliers, dcold.lower_bound_multipliers);
+  EXPECT_EQ(d.warm_start_upper_bound_multipliers, dcold.upper_bound_multipliers);
+  EXPECT_EQ(d.warm_start_hessian, dcold.hessian);
   SolveResult dwarm = solve(p.ocp, *p.flow, d, guess_from(dcold));
   ASSERT_TRUE(dwarm.success()) << dwarm.message;
   EXPECT_NEAR(dwarm.objective, dcold.objective, 1e-8);
   EXPECT_LT(dwarm.iterations, dcold.iterations / 2) << dcold.iterations;
   std::printf("[warm start] dense BFGS: cold %d iterations, warm with multipliers and matrix %d\n",
               dcold.iterations, dwarm.iterations);
+  // Nothing is carried to another method or another grid (knot[k], glue[k] would be other times).
+  SolverOptions other = d;
+  other.method = ShootingMethod::kSingle;
+  other.warm_start_hessian.resize(0, 0);
+  EXPECT_NE(carry_warm_start(dcold, p.ocp, *p.flow, &other).find("another method"), std::string::npos);
+  EXPECT_EQ(other.warm_start_hessian.size(), 0);
+  auto finer = examples::brachistochrone(5, 4, 25);
+  EXPECT_NE(carry_warm_start(dcold, finer.ocp, *finer.flow, &d).find("grid"), std::string::npos);
   d.warm_start_hessian = Eigen::MatrixXd::Identity(2, 2);  // not the NLP's size
   EXPECT_THROW(solve(p.ocp, *p.flow, d), std::invalid_argument);
   // Mis-sized multipliers are rejected before solving.

@@ -362,3 +362,57 @@ TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
 
 }  // namespace
 }  // namespace proprotor::scenarios
+
+namespace proprotor::scenarios {
+namespace {
+
+// `proprotor hv` bookkeeping on a sweep cheap enough for CI: the reduced RTO of ManeuverSolve.*
+// at 0 and 10 kt, stopped after 1 iteration so that each point ends at its iteration limit.
+// Every point is written the moment it finishes (hv.csv row, summary.json, solution.json), and a
+// rerun continues each unfinished point from its own solution.json instead of starting it again.
+TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
+  const std::string dir = ::testing::TempDir() + "hv_reduced/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "reduced_rto.yaml")
+      << "name: reduced_rto\nvehicle: " << PROPROTOR_SOURCE_DIR << "/scenarios/vehicles/xv15.yaml\n"
+      << "induced_power_factor: 1.09\ntrim: {speed_kt: 0}\nengine_failure: {engine: right, time_s: 0}\n"
+         "initial_height: {objective: maximize, guess_m: 10, lower_m: 3.5, upper_m: 60}\n"
+         "final_time: {guess_s: 3, lower_s: 3, upper_s: 3}\n"
+         "controls:\n  collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}\n"
+         "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
+         "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
+         "solver: {max_iterations: 1, tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
+         "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10]\nparallel_chains: 1\n"
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
+  auto run = [&] {
+    std::ostringstream out;
+    RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out);
+    return out.str();
+  };
+  auto rows = [&] {
+    std::ifstream f(dir + "out/hv.csv");
+    std::vector<std::string> r;
+    for (std::string line; std::getline(f, line);) r.push_back(line);
+    return r;
+  };
+  const std::string first = run();
+  std::vector<std::string> r = rows();
+  ASSERT_EQ(r.size(), 3u) << first;
+  EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s");
+  EXPECT_EQ(r[1].rfind("0,lower,0,iteration_limit,", 0), 0u) << r[1];
+  EXPECT_EQ(r[2].rfind("10,lower,0,iteration_limit,", 0), 0u) << r[2];
+  for (const char* p : {"reduced_rto_0kt", "reduced_rto_10kt"})
+    for (const char* f : {"summary.json", "solution.json", "maneuver.csv"})
+      EXPECT_TRUE(std::filesystem::exists(dir + "out/points/" + p + "/" + f)) << p << "/" << f;
+  EXPECT_NE(first.find("done 2/2, running 0, failed 2"), std::string::npos) << first;
+  const std::string second = run();
+  EXPECT_NE(second.find("reduced_rto_0kt continues from its iteration_limit point"), std::string::npos) << second;
+  EXPECT_NE(second.find("reduced_rto_10kt continues from its iteration_limit point"), std::string::npos) << second;
+  r = rows();
+  ASSERT_EQ(r.size(), 5u) << second;  // the reruns appended, the first rows kept
+}
+
+}  // namespace
+}  // namespace proprotor::scenarios

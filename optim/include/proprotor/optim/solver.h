@@ -4,6 +4,7 @@
 /// behind this header.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -107,6 +108,10 @@ struct SolveResult {
   /// kDenseBfgs: the BFGS approximation of the Lagrangian Hessian at the end (n x n, unscaled),
   /// for SolverOptions::warm_start_hessian; empty otherwise.
   Eigen::MatrixXd hessian;
+  /// ShootingTranscription::variable_name / constraint_name of each NLP variable and constraint
+  /// (for carry_warm_start).
+  std::vector<std::string> variable_names;
+  std::vector<std::string> constraint_names;
 
   /// True for kConverged or kAcceptable.
   bool success() const {
@@ -119,6 +124,18 @@ struct SolveResult {
 /// Initial guess reproducing a previous solution (knots, node states, T_f, x(0)), usable with any
 /// method on the same problem grid.
 InitialGuess guess_from(const SolveResult& previous);
+
+/// Hands Ipopt's multipliers and the dense BFGS matrix of @p previous to @p options for a solve
+/// of @p problem by options->method, matching NLP variables and constraints by name, so that a
+/// related NLP (the same maneuver at another speed, or with an extra control such as the nacelle)
+/// continues from the previous solve's duals and curvature. Requires the same method and the same
+/// knot and node grid (names such as knot[k] or glue[k] would otherwise mean other times); nothing
+/// is carried then. A variable or constraint without a namesake gets zero multipliers and, in the
+/// matrix, a diagonal entry equal to the mean scaled curvature of the carried ones.
+/// @return what was carried, one line (e.g. "multipliers of 398/401 constraints and 323/334
+///         variables, BFGS matrix"), or why nothing was.
+std::string carry_warm_start(const SolveResult& previous, const OptimalControlProblem& problem, const FlowMap& flow,
+                             SolverOptions* options);
 
 /// Solve the problem. Invalid problems or options are rejected before solving
 /// (@throws std::invalid_argument naming the inconsistency); every failure after that is a status.
