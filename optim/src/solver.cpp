@@ -425,6 +425,11 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     opt->SetNumericValue("warm_start_slack_bound_frac", 1e-9);
     opt->SetNumericValue("warm_start_mult_bound_push", 1e-9);
     opt->SetNumericValue("mu_init", 1e-6);
+  } else if (options.primal_warm_start) {
+    // Ipopt's "mu-based" bound multipliers (mu_init / slack) for a start near the optimum.
+    opt->SetNumericValue("mu_init", 1e-4);
+    opt->SetStringValue("bound_mult_init_method", "mu-based");
+    for (const char* o : {"bound_push", "bound_frac", "slack_bound_push", "slack_bound_frac"}) opt->SetNumericValue(o, 1e-4);
   }
   // Unknown or out-of-range pass-through options are user errors: reject them before solving.
   for (const auto& kv : options.ipopt_string_options)

@@ -485,7 +485,10 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.print_level = log != nullptr ? 5 : 0;
   // A previous solution on the same grid also hands over Ipopt's multipliers and the BFGS matrix,
   // matched by name (so also to the DNAC variant, whose nacelle rows start from zero).
-  if (previous != nullptr) say("guess: previous solution; " + optim::carry_warm_start(*previous, p, flow, &so));
+  if (previous != nullptr) {
+    say("guess: previous solution; " + optim::carry_warm_start(*previous, p, flow, &so));
+    so.primal_warm_start = so.warm_start_constraint_multipliers.size() == 0;
+  }
   {
     std::ostringstream s;
     s << "optimize " << m.name << ": " << optim::to_string(m.method) << ", " << m.arcs << " arcs x " << m.knots_per_arc

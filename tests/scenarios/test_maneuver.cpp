@@ -3,6 +3,7 @@
 // bench/ (minutes each), not in the test suite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -326,7 +327,8 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
 // $PROPROTOR_MANEUVER_RESULTS/<name>_0kt/ and then this test, which reads summary.json and
 // maneuver.csv there. Without that variable the test is skipped. Every terminal bound (last row)
 // and path bound (all rows) of the maneuver file is checked in the CSV, within the file's
-// constraint tolerance in the quantity's own unit.
+// constraint tolerance in the quantity's own unit; so are the optimality and consistency checks
+// the CSVs allow (the CTO's lowest point on its 35-ft bound, lower < upper branch, DNAC no worse).
 TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
   const char* root = std::getenv("PROPROTOR_MANEUVER_RESULTS");
   if (root == nullptr) GTEST_SKIP() << "set PROPROTOR_MANEUVER_RESULTS (scripts/validate_maneuvers.sh)";
@@ -334,6 +336,7 @@ TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
   std::vector<std::string> names;
   std::stringstream ss(list ? list : "rto_lower,rto_upper,cto");
   for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
+  std::map<std::string, double> H0;  // m, by maneuver
   for (const std::string& name : names) {
     SCOPED_TRACE(name);
     const Maneuver m = LoadManeuver(ManeuverPath(name));
@@ -357,6 +360,29 @@ TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
     };
     for (const ManeuverBound& b : m.terminal) check(b, false);
     for (const ManeuverBound& b : m.path) check(b, true);
+    H0[name] = summary.at("H0_m").get<double>();
+    // Optimality the CSV can show: with H(0) minimized and no terminal height (the CTO), moving
+    // the whole flight down is feasible until its lowest point reaches the path bound on H (ground
+    // effect only helps), so at the optimum that bound is active: the CSV's lowest height (10
+    // samples per arc, the constraint 4) is on it, within the constraint tolerance.
+    const bool terminal_height = std::any_of(m.terminal.begin(), m.terminal.end(),
+                                             [](const ManeuverBound& b) { return b.quantity == "H_m"; });
+    for (const ManeuverBound& b : m.path)
+      if (b.quantity == "H_m" && m.initial_height_sign > 0 && !terminal_height) {
+        const std::vector<double>& h = csv.at("H_m");
+        EXPECT_LE(*std::min_element(h.begin(), h.end()), b.lower + tol) << "the lowest point should be on the H bound";
+      }
+  }
+  // Physical consistency at hover (issue 6): lower branch below the upper one; the nacelle as an
+  // extra control never makes the upper branch worse (the DNAC solve can hold it at the trim).
+  auto have = [&](const char* n) { return H0.count(n) > 0; };
+  if (have("rto_lower") && have("rto_upper")) {
+    EXPECT_LT(H0["rto_lower"], H0["rto_upper"]);
+  }
+  for (const char* n : {"rto_upper", "cto"}) {
+    if (have(n) && H0.count(std::string(n) + "_dnac")) {  // 1 cm: the files' tolerance on heights
+      EXPECT_LE(H0[std::string(n) + "_dnac"], H0[n] + 0.01) << n;
+    }
   }
 }
 

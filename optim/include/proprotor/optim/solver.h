@@ -42,6 +42,10 @@ struct SolverOptions {
   Eigen::VectorXd warm_start_constraint_multipliers;
   Eigen::VectorXd warm_start_lower_bound_multipliers;
   Eigen::VectorXd warm_start_upper_bound_multipliers;
+  /// The guess is a previous solution but there are no multipliers for it (another grid, an old
+  /// solution.json): start near the central path of a small barrier parameter instead of Ipopt's
+  /// cold 0.1 (mu_init 1e-4, bound multipliers mu_init / slack, bound pushes of 1e-4).
+  bool primal_warm_start = false;
   /// Start of the dense BFGS (kDenseBfgs) instead of the identity: SolveResult::hessian of a
   /// previous solve of the same NLP (n x n, unscaled); empty = identity start.
   Eigen::MatrixXd warm_start_hessian;
