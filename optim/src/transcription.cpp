@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
@@ -362,8 +363,7 @@ void ShootingTranscription::Impl::build() {
     r.lower = bc.lower;
     r.upper = bc.upper;
     r.typical = bc.typical > 0 ? bc.typical : typ;
-    r.name = std::string(initial ? "initial[" : "final[") + std::to_string(b) + "](" +
-             bc.quantity + ")";
+    r.name = std::string(initial ? "initial(" : "final(") + bc.quantity + ")";
     rows.push_back(std::move(r));
   }
   for (size_t p = 0; p < problem.path_constraints.size(); ++p) {
@@ -376,11 +376,18 @@ void ShootingTranscription::Impl::build() {
         r.lower = pc.lower;
         r.upper = pc.upper;
         r.typical = pc.typical > 0 ? pc.typical : typ;
-        r.name = "path[" + std::to_string(p) + "](" + pc.quantity + ")@arc" + std::to_string(k) +
-                 ".s" + std::to_string(j);
+        r.name = "path(" + pc.quantity + ")@arc" + std::to_string(k) + ".s" + std::to_string(j);
         rows.push_back(std::move(r));
       }
     }
+  }
+  // Names without list positions, so that they stay the same when a constraint is added (the
+  // nacelle's initial row of a DNAC variant; carry_warm_start matches by name); a quantity bounded
+  // twice at the same point gets "#2", "#3".
+  {
+    std::map<std::string, int> seen;
+    for (Row& r : rows)
+      if (const int n = ++seen[r.name]; n > 1) r.name += "#" + std::to_string(n);
   }
   // Objective terms.
   objective_terms.clear();

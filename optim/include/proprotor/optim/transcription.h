@@ -118,7 +118,8 @@ class ShootingTranscription {
   const std::vector<int>& jacobian_cols() const;
   /// Human-readable name of variable j, e.g. "knot[3].theta" or "node[2].x".
   std::string variable_name(int j) const;
-  /// Human-readable name of constraint i, e.g. "glue[2].x" or "path[0](x)@arc1.s2".
+  /// Human-readable name of constraint i, e.g. "glue[2].x", "final(x)" or "path(x)@arc1.s2"
+  /// (unique: a repeated one gets "#2", "#3").
   std::string constraint_name(int i) const;
 
   /// Bounds on z (size num_variables()), +-inf where absent.
