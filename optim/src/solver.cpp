@@ -307,13 +307,13 @@ class ShootingNlp : public Ipopt::TNLP {
 
 std::string carry_warm_start(const SolveResult& previous, const OptimalControlProblem& problem, const FlowMap& flow,
                              SolverOptions* options) {
+  if (previous.method != options->method) return "nothing carried: the previous solve used another method";
+  if (previous.constraint_multipliers.size() == 0 || previous.variable_names.empty())
+    return "nothing carried: the previous solve has no multipliers or names";
   TranscriptionOptions one = options->derivatives;
   one.num_threads = 1;  // only names, sizes and scales are needed
   const ShootingTranscription tr(problem, flow, options->method, one);
   const int n = tr.num_variables(), m = tr.num_constraints();
-  if (previous.method != options->method) return "nothing carried: the previous solve used another method";
-  if (previous.constraint_multipliers.size() == 0 || previous.variable_names.empty())
-    return "nothing carried: the previous solve has no multipliers or names";
   const Eigen::VectorXd tau = tr.knot_tau();
   if (previous.knot_tau.size() != tau.size() || (previous.knot_tau - tau).cwiseAbs().maxCoeff() > 1e-12 ||
       previous.node_states.cols() != problem.num_arcs + 1)
@@ -413,9 +413,9 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   opt->SetStringValue("nlp_scaling_method", options.user_scaling ? "user-scaling" : "none");
   if (warm) {
     // Start at the previous point and multipliers, nearly as they are, and with a barrier
-    // parameter of their size: with Ipopt's cold mu_init (0.1) the first iterations push the
-    // iterates back into the interior (continuing the hover RTO upper from its time-limit point
-    // climbed from 43.1 to 44.9 m before it was stopped). The cold runs ended with mu at its
+    // parameter of their size: with Ipopt's cold start (mu_init 0.1, unit bound multipliers) the
+    // first iterations push the iterates back into the interior (continuing the hover RTO upper
+    // from its time-limit point so climbed from 43.1 to 44.9 m). The cold runs ended with mu at its
     // 1e-11 floor; 1e-6 starts well below the cold 0.1 and the adaptive update follows the
     // complementarity of the warm multipliers from there.
     opt->SetStringValue("warm_start_init_point", "yes");
