@@ -218,6 +218,23 @@ std::map<std::string, std::vector<double>> ReadCsv(const std::string& path) {
   return cols;
 }
 
+/// The reduced hover RTO below (collective only, 2 arcs, T_f = 3 s), stopped after max_iterations.
+std::string ReducedRtoYaml(int max_iterations) {
+  std::ostringstream y;
+  y << "name: reduced_rto\nvehicle: " << PROPROTOR_SOURCE_DIR << "/scenarios/vehicles/xv15.yaml\n"
+    << "induced_power_factor: 1.09\ntrim: {speed_kt: 0}\nengine_failure: {engine: right, time_s: 0}\n"
+       "initial_height: {objective: maximize, guess_m: 10, lower_m: 3.5, upper_m: 60}\n"
+       "final_time: {guess_s: 3, lower_s: 3, upper_s: 3}\n"
+       "controls:\n  collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}\n"
+       "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
+       "path:\n  NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}\n"
+       "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
+       "solver: {max_iterations: "
+    << max_iterations << ", tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
+       "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
+  return y.str();
+}
+
 // A reduced rejected take-off, solved in CI (the full rto_lower / rto_upper / cto problems take
 // tens of minutes and run in bench/bench_maneuver): XV-15 in hover, the right engine fails at
 // t = 0, the collective is the only control (two linear arcs), T_f = 3 s fixed, RK4 arcs at the
@@ -231,17 +248,7 @@ std::map<std::string, std::vector<double>> ReadCsv(const std::string& path) {
 TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
   const std::string dir = ::testing::TempDir() + "maneuver_reduced_rto/";
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "reduced_rto.yaml")
-      << "name: reduced_rto\nvehicle: " << PROPROTOR_SOURCE_DIR << "/scenarios/vehicles/xv15.yaml\n"
-      << "induced_power_factor: 1.09\ntrim: {speed_kt: 0}\nengine_failure: {engine: right, time_s: 0}\n"
-         "initial_height: {objective: maximize, guess_m: 10, lower_m: 3.5, upper_m: 60}\n"
-         "final_time: {guess_s: 3, lower_s: 3, upper_s: 3}\n"
-         "controls:\n  collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}\n"
-         "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
-         "path:\n  NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}\n"
-         "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
-         "solver: {max_iterations: 80, tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
-         "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(80);
   const Maneuver m = LoadManeuver(dir + "reduced_rto.yaml");
   const ManeuverResult r = SolveManeuver(LoadVehicle(m.vehicle_file), m);
   ASSERT_TRUE(r.solve.success()) << r.solve.brief_report();
@@ -400,16 +407,7 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   const std::string dir = ::testing::TempDir() + "hv_reduced/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "reduced_rto.yaml")
-      << "name: reduced_rto\nvehicle: " << PROPROTOR_SOURCE_DIR << "/scenarios/vehicles/xv15.yaml\n"
-      << "induced_power_factor: 1.09\ntrim: {speed_kt: 0}\nengine_failure: {engine: right, time_s: 0}\n"
-         "initial_height: {objective: maximize, guess_m: 10, lower_m: 3.5, upper_m: 60}\n"
-         "final_time: {guess_s: 3, lower_s: 3, upper_s: 3}\n"
-         "controls:\n  collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}\n"
-         "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
-         "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
-         "solver: {max_iterations: 1, tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
-         "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10]\nparallel_chains: 1\n"
                                     "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
   auto run = [&] {
