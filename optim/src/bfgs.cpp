@@ -54,4 +54,51 @@ bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd
 
 Eigen::MatrixXd DampedBfgs::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
 
+namespace {
+Eigen::VectorXd Gather(const Eigen::VectorXd& v, const std::vector<int>& at) {
+  Eigen::VectorXd out(static_cast<Eigen::Index>(at.size()));
+  for (size_t i = 0; i < at.size(); ++i) out(static_cast<Eigen::Index>(i)) = v(at[i]);
+  return out;
+}
+}  // namespace
+
+BlockBfgs::BlockBfgs(const Eigen::VectorXd& scale, std::vector<std::vector<int>> blocks)
+    : n_(scale.size()), blocks_(std::move(blocks)) {
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    std::vector<bool> seen(static_cast<size_t>(n_), false);
+    if (blocks_[b].empty()) throw std::invalid_argument("BlockBfgs: block " + std::to_string(b) + " is empty");
+    for (int v : blocks_[b]) {
+      if (v < 0 || v >= n_ || seen[static_cast<size_t>(v)])
+        throw std::invalid_argument("BlockBfgs: block " + std::to_string(b) + " has variable " + std::to_string(v) +
+                                    " out of range [0, " + std::to_string(n_) + ") or twice");
+      seen[static_cast<size_t>(v)] = true;
+    }
+    parts_.emplace_back(Gather(scale, blocks_[b]));
+  }
+}
+
+int BlockBfgs::Update(const Eigen::VectorXd& s, const std::vector<Eigen::VectorXd>& y) {
+  if (s.size() != n_ || y.size() != blocks_.size())
+    throw std::invalid_argument("BlockBfgs::Update: s must have the variables' size and y one entry per block");
+  int taken = 0;
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    if (y[b].size() != static_cast<Eigen::Index>(blocks_[b].size()))
+      throw std::invalid_argument("BlockBfgs::Update: y[" + std::to_string(b) + "] must have its block's size");
+    taken += parts_[b].Update(Gather(s, blocks_[b]), y[b]) ? 1 : 0;
+  }
+  return taken;
+}
+
+Eigen::MatrixXd BlockBfgs::Hessian() const {
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_, n_);
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    const Eigen::MatrixXd hb = parts_[b].Hessian();
+    const std::vector<int>& at = blocks_[b];
+    for (size_t i = 0; i < at.size(); ++i)
+      for (size_t j = 0; j < at.size(); ++j)
+        h(at[i], at[j]) += hb(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+  }
+  return h;
+}
+
 }  // namespace proprotor::optim

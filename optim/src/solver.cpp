@@ -99,7 +99,7 @@ class ShootingNlp : public Ipopt::TNLP {
     n = tr_->num_variables();
     m = tr_->num_constraints();
     nnz_jac_g = tr_->num_jacobian_nonzeros();
-    nnz_h_lag = dense_hessian() ? n * (n + 1) / 2 : 0;
+    nnz_h_lag = quasi_newton() ? n * (n + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -184,13 +184,14 @@ class ShootingNlp : public Ipopt::TNLP {
     return true;
   }
 
-  // Dense BFGS Hessian (SolverOptions::hessian = kDenseBfgs), lower triangle row by row. Each new
-  // point adds the pair s = z - z_prev, y = grad L(z) - grad L(z_prev) with the multipliers of
-  // this call at both points (Nocedal & Wright eq. 18.13); Ipopt has evaluated the Jacobian at z
-  // before it asks for the Hessian there, so this costs no flow-map integration.
+  // Dense or block-wise BFGS Hessian (SolverOptions::hessian = kDenseBfgs, kBlockBfgs), lower
+  // triangle row by row. Each new point adds the pair s = z - z_prev, y = grad L(z) - grad L(z_prev)
+  // with the multipliers of this call at both points (Nocedal & Wright eq. 18.13); kBlockBfgs
+  // splits y by arc (ShootingTranscription::arc_variables, constraint_arc). Ipopt has evaluated
+  // the Jacobian at z before it asks for the Hessian there, so this costs no flow-map integration.
   bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda, bool,
               Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
-    if (!dense_hessian()) return false;
+    if (!quasi_newton()) return false;
     if (values == nullptr) {
       Index k = 0;
       for (Index i = 0; i < n; ++i)
@@ -202,25 +203,52 @@ class ShootingNlp : public Ipopt::TNLP {
     }
     if (!ensure_jacobian(x, n)) return false;
     const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
-    auto lagrangian_gradient = [&](const Eigen::VectorXd& grad, const Eigen::VectorXd& jac) {
-      Eigen::VectorXd gl = obj_factor * grad;
-      const auto& r = tr_->jacobian_rows();
-      const auto& c = tr_->jacobian_cols();
-      for (size_t e = 0; e < r.size(); ++e) gl(c[e]) += jac(static_cast<Eigen::Index>(e)) * lam(r[e]);
-      return gl;
-    };
-    if (!bfgs_) {
-      const Eigen::VectorXd typical = tr_->variable_typical();
-      bfgs_ = options_.warm_start_hessian.size() > 0
-                  ? std::make_unique<DampedBfgs>(typical.cwiseInverse(), options_.warm_start_hessian)
-                  : std::make_unique<DampedBfgs>(typical.cwiseInverse());
+    const auto& r = tr_->jacobian_rows();
+    const auto& c = tr_->jacobian_cols();
+    if (!bfgs_ && !block_bfgs_) {
+      const Eigen::VectorXd scale = tr_->variable_typical().cwiseInverse();
+      if (block()) {
+        block_bfgs_ = std::make_unique<BlockBfgs>(scale, tr_->arc_variables());
+        row_arc_ = tr_->constraint_arc();
+        local_.assign(block_bfgs_->blocks().size(), std::vector<int>(static_cast<size_t>(n), -1));
+        for (size_t b = 0; b < local_.size(); ++b)
+          for (size_t i = 0; i < block_bfgs_->blocks()[b].size(); ++i)
+            local_[b][static_cast<size_t>(block_bfgs_->blocks()[b][i])] = static_cast<int>(i);
+      } else {
+        bfgs_ = options_.warm_start_hessian.size() > 0 ? std::make_unique<DampedBfgs>(scale, options_.warm_start_hessian)
+                                                       : std::make_unique<DampedBfgs>(scale);
+      }
+    } else if (jac_z_ != bfgs_z_ && block()) {
+      const auto& blocks = block_bfgs_->blocks();
+      std::vector<Eigen::VectorXd> y(blocks.size());
+      for (size_t b = 0; b < blocks.size(); ++b) {
+        y[b].resize(static_cast<Eigen::Index>(blocks[b].size()));
+        for (size_t i = 0; i < blocks[b].size(); ++i)
+          y[b](static_cast<Eigen::Index>(i)) =
+              obj_factor * (grad_arc_(blocks[b][i], static_cast<Eigen::Index>(b)) -
+                            bfgs_grad_arc_(blocks[b][i], static_cast<Eigen::Index>(b)));
+      }
+      for (size_t e = 0; e < r.size(); ++e) {
+        const int b = row_arc_[static_cast<size_t>(r[e])];
+        if (b < 0) continue;
+        if (const int i = local_[static_cast<size_t>(b)][static_cast<size_t>(c[e])]; i >= 0)
+          y[static_cast<size_t>(b)](i) +=
+              (jac_(static_cast<Eigen::Index>(e)) - bfgs_jac_(static_cast<Eigen::Index>(e))) * lam(r[e]);
+      }
+      block_bfgs_->Update(jac_z_ - bfgs_z_, y);
     } else if (jac_z_ != bfgs_z_) {
+      auto lagrangian_gradient = [&](const Eigen::VectorXd& grad, const Eigen::VectorXd& jac) {
+        Eigen::VectorXd gl = obj_factor * grad;
+        for (size_t e = 0; e < r.size(); ++e) gl(c[e]) += jac(static_cast<Eigen::Index>(e)) * lam(r[e]);
+        return gl;
+      };
       bfgs_->Update(jac_z_ - bfgs_z_, lagrangian_gradient(grad_, jac_) - lagrangian_gradient(bfgs_grad_, bfgs_jac_));
     }
     bfgs_z_ = jac_z_;
     bfgs_grad_ = grad_;
+    bfgs_grad_arc_ = grad_arc_;
     bfgs_jac_ = jac_;
-    const Eigen::MatrixXd h = bfgs_->Hessian();
+    const Eigen::MatrixXd h = block() ? block_bfgs_->Hessian() : bfgs_->Hessian();
     Index k = 0;
     for (Index i = 0; i < n; ++i)
       for (Index j = 0; j <= i; ++j) values[k++] = h(i, j);
@@ -266,7 +294,9 @@ class ShootingNlp : public Ipopt::TNLP {
   Eigen::MatrixXd hessian() const { return bfgs_ ? bfgs_->Hessian() : Eigen::MatrixXd(); }
 
  private:
-  bool dense_hessian() const { return options_.hessian == HessianApproximation::kDenseBfgs; }
+  // Our own quasi-Newton matrix handed to Ipopt as its exact Hessian (not Ipopt's L-BFGS).
+  bool quasi_newton() const { return options_.hessian != HessianApproximation::kLimitedMemory; }
+  bool block() const { return options_.hessian == HessianApproximation::kBlockBfgs; }
   Eigen::VectorXd map(const Number* x, Index n) const {
     return Eigen::Map<const Eigen::VectorXd>(x, n);
   }
@@ -287,7 +317,7 @@ class ShootingNlp : public Ipopt::TNLP {
     Eigen::VectorXd z = map(x, n);
     if (jac_valid_ && z == jac_z_) return true;
     jac_valid_ = false;
-    if (!guarded([&] { return tr_->jacobian(z, &grad_, &jac_); })) return false;
+    if (!guarded([&] { return tr_->jacobian(z, &grad_, &jac_, block() ? &grad_arc_ : nullptr); })) return false;
     jac_z_ = z;
     jac_valid_ = true;
     return true;
@@ -299,6 +329,10 @@ class ShootingNlp : public Ipopt::TNLP {
   Clock::time_point start_;
   Eigen::VectorXd xl_, xu_, gl_, gu_, g_, grad_, jac_, jac_z_;
   std::unique_ptr<DampedBfgs> bfgs_;                // kDenseBfgs only, made at the first eval_h
+  std::unique_ptr<BlockBfgs> block_bfgs_;           // kBlockBfgs only, made at the first eval_h
+  std::vector<int> row_arc_;                        // kBlockBfgs: constraint_arc()
+  std::vector<std::vector<int>> local_;             // kBlockBfgs: per block, variable -> position or -1
+  Eigen::MatrixXd grad_arc_, bfgs_grad_arc_;        // kBlockBfgs: objective gradient by arc
   Eigen::VectorXd bfgs_z_, bfgs_grad_, bfgs_jac_;  // the point of the last BFGS pair
   bool jac_valid_ = false;
 };
@@ -388,6 +422,10 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
         std::to_string(tr.num_variables()) + " variables); reuse them only with the same method "
         "and problem");
   const Eigen::Index nv = tr.num_variables();
+  if (options.hessian == HessianApproximation::kBlockBfgs && options.method == ShootingMethod::kSingle)
+    throw std::invalid_argument(
+        "SolverOptions: the block-wise BFGS needs DMS or DSMS (for DSS every coupling between arcs runs through the "
+        "carried states, outside its blocks)");
   if (options.warm_start_hessian.size() > 0 &&
       (options.hessian != HessianApproximation::kDenseBfgs || options.warm_start_hessian.rows() != nv ||
        options.warm_start_hessian.cols() != nv))
@@ -400,12 +438,12 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   opt->SetStringValue("sb", "yes");
   opt->SetIntegerValue("print_level", options.print_level);
   opt->SetStringValue("hessian_approximation",
-                      options.hessian == HessianApproximation::kDenseBfgs ? "exact" : "limited-memory");
+                      options.hessian == HessianApproximation::kLimitedMemory ? "limited-memory" : "exact");
   // Ipopt picks the adaptive barrier update by default for its own quasi-Newton Hessian only; the
   // dense BFGS is one too. With the monotone update the hover RTO kept mu at 10^-2.5 from
   // iteration 9 to 63 (the barrier problem was never solved to 10 mu), so the complementarity
   // stayed at 3e-2 and no point could be accepted (docs/maneuvers.md).
-  if (options.hessian == HessianApproximation::kDenseBfgs) opt->SetStringValue("mu_strategy", "adaptive");
+  if (options.hessian != HessianApproximation::kLimitedMemory) opt->SetStringValue("mu_strategy", "adaptive");
   opt->SetIntegerValue("limited_memory_max_history", options.limited_memory_max_history);
   opt->SetIntegerValue("max_iter", options.max_iterations);
   opt->SetNumericValue("tol", options.tolerance);

@@ -218,7 +218,8 @@ struct ShootingTranscription::Impl {
   void compose_start(const Eigen::VectorXd& z, int k, const Eigen::VectorXd& x0,
                      Eigen::VectorXd* x_start) const;
   bool nominal(const Eigen::VectorXd& z);
-  double rate_penalty(const Eigen::VectorXd& z, Eigen::VectorXd* grad) const;
+  // grad_by_arc (optional, nz x N): column k gets arc k's share of grad.
+  double rate_penalty(const Eigen::VectorXd& z, Eigen::VectorXd* grad, Eigen::MatrixXd* grad_by_arc = nullptr) const;
   double step_for(double v, double typical, double absolute) const {
     if (absolute > 0) return absolute;
     double rel = options.relative_step;
@@ -563,8 +564,8 @@ bool ShootingTranscription::Impl::nominal(const Eigen::VectorXd& z) {
   return true;
 }
 
-double ShootingTranscription::Impl::rate_penalty(const Eigen::VectorXd& z,
-                                                 Eigen::VectorXd* grad) const {
+double ShootingTranscription::Impl::rate_penalty(const Eigen::VectorXd& z, Eigen::VectorXd* grad,
+                                                 Eigen::MatrixXd* grad_by_arc) const {
   if (!has_rate) return 0.0;
   double T, R = 0.0;
   Eigen::VectorXd x0;
@@ -578,19 +579,24 @@ double ShootingTranscription::Impl::rate_penalty(const Eigen::VectorXd& z,
     ArcControl c(arcs[k].tau0, arcs[k].tau1, U);
     const double h = (arcs[k].tau1 - arcs[k].tau0) / (nk - 1);
     Eigen::MatrixXd gU = Eigen::MatrixXd::Zero(nu, nk);
+    double Rk = 0.0;
     for (int i = 0; i < nk - 1; ++i)
       for (int q = 0; q < 3; ++q) {
         const double t = arcs[k].tau0 + (i + gx[q]) * h;
         c.basis(t, w, wd);
         Eigen::VectorXd ut = U * wd;  // du/dtau
         Eigen::VectorXd Wu = rate_weight * ut;
-        R += gw[q] * h * ut.dot(Wu);
-        if (grad) gU += (2.0 * gw[q] * h) * Wu * wd.transpose();
+        Rk += gw[q] * h * ut.dot(Wu);
+        if (grad || grad_by_arc) gU += (2.0 * gw[q] * h) * Wu * wd.transpose();
       }
-    if (grad)
-      for (int j = 0; j < nk; ++j)
-        for (int m = 0; m < nu; ++m)
-          (*grad)(knot_var(arcs[k].first_knot + j, m)) += gU(m, j) / (T * T);
+    R += Rk;
+    for (int j = 0; j < nk; ++j)
+      for (int m = 0; m < nu; ++m) {
+        const int v = knot_var(arcs[k].first_knot + j, m);
+        if (grad) (*grad)(v) += gU(m, j) / (T * T);
+        if (grad_by_arc) (*grad_by_arc)(v, k) += gU(m, j) / (T * T);
+      }
+    if (grad_by_arc && idx_time >= 0) (*grad_by_arc)(idx_time, k) += -2.0 * Rk / (T * T * T);
   }
   const double value = R / (T * T);
   if (grad && idx_time >= 0) (*grad)(idx_time) += -2.0 * value / T;
@@ -837,7 +843,7 @@ bool ShootingTranscription::evaluate(const Eigen::VectorXd& z, double* objective
 }
 
 bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* objective_gradient,
-                                     Eigen::VectorXd* jacobian_values) {
+                                     Eigen::VectorXd* jacobian_values, Eigen::MatrixXd* objective_gradient_by_arc) {
   Impl& m = *impl_;
   if (!evaluate(z, nullptr, nullptr)) return false;
   const auto t0 = Clock::now();
@@ -937,22 +943,27 @@ bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* 
         (*jacobian_values)(r.control_pos[j]) += r.control_coef * r.control_w(j);
     }
   }
-  if (objective_gradient) {
-    Eigen::VectorXd& gr = *objective_gradient;
-    gr.setZero(m.nz);
-    if (m.idx_time >= 0) gr(m.idx_time) += m.problem.final_time_weight;
+  if (objective_gradient || objective_gradient_by_arc) {
+    Eigen::VectorXd gr = Eigen::VectorXd::Zero(m.nz);
+    Eigen::MatrixXd by_arc;
+    if (objective_gradient_by_arc) by_arc.setZero(m.nz, m.N);
+    if (m.idx_time >= 0) gr(m.idx_time) += m.problem.final_time_weight;  // linear: in no arc's share
+    auto add = [&](int k, int var, double value) {
+      gr(var) += value;
+      if (objective_gradient_by_arc) by_arc(var, k) += value;
+    };
     auto add_arc_row = [&](int k, int o_index, double weight) {
       const auto& deps = m.arcs[k].deps;
       const Eigen::MatrixXd& D = m.work[k].D;
-      for (size_t j = 0; j < deps.size(); ++j) gr(deps[j]) += weight * D(o_index, j);
+      for (size_t j = 0; j < deps.size(); ++j) add(k, deps[j], weight * D(o_index, j));
     };
     for (const auto& t : m.objective_terms) {
       if (t.arc >= 0) {
         add_arc_row(t.arc, t.o_index, t.weight);
       } else {
         for (int j = 0; j < m.nk; ++j)
-          gr(m.knot_var(m.arcs[t.control_arc].first_knot + j, t.control_comp)) +=
-              t.weight * t.control_w(j);
+          add(t.control_arc, m.knot_var(m.arcs[t.control_arc].first_knot + j, t.control_comp),
+              t.weight * t.control_w(j));
       }
     }
     for (int k = 0; k < m.N; ++k) {
@@ -961,7 +972,9 @@ bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* 
       for (size_t q = 0; q < a.quad_outputs.size(); ++q)
         add_arc_row(k, q0 + static_cast<int>(q), a.quad_weights[q]);
     }
-    m.rate_penalty(z, &gr);
+    m.rate_penalty(z, &gr, objective_gradient_by_arc ? &by_arc : nullptr);
+    if (objective_gradient) *objective_gradient = gr;
+    if (objective_gradient_by_arc) *objective_gradient_by_arc = std::move(by_arc);
   }
   m.t_chain += seconds_since(t_chain0);
   m.t_jac += seconds_since(t0);
@@ -1021,6 +1034,29 @@ Eigen::MatrixXd ShootingTranscription::knot_values(const Eigen::VectorXd& z) con
   for (int g = 0; g < m.num_knots; ++g)
     for (int u = 0; u < m.nu; ++u) U(u, g) = z(m.knot_var(g, u));
   return U;
+}
+
+std::vector<std::vector<int>> ShootingTranscription::arc_variables() const {
+  const Impl& m = *impl_;
+  std::vector<std::vector<int>> out(static_cast<size_t>(m.N));
+  for (int k = 0; k < m.N; ++k) {
+    std::vector<int>& v = out[static_cast<size_t>(k)];
+    if (m.idx_time >= 0) v.push_back(m.idx_time);
+    for (int j = 0; j < m.nk; ++j)
+      for (int u = 0; u < m.nu; ++u) v.push_back(m.knot_var(m.arcs[k].first_knot + j, u));
+    for (int c = 0; c < m.nx; ++c) {
+      if (k == 0 && m.idx_x0[c] >= 0) v.push_back(m.idx_x0[c]);
+      if (k > 0 && m.glued[c]) v.push_back(m.node_var(k, c));
+    }
+    std::sort(v.begin(), v.end());
+  }
+  return out;
+}
+
+std::vector<int> ShootingTranscription::constraint_arc() const {
+  std::vector<int> out;
+  for (const Row& r : impl_->rows) out.push_back(r.arc >= 0 ? r.arc : r.control_arc);
+  return out;
 }
 
 Eigen::VectorXd ShootingTranscription::knot_tau() const {

@@ -191,9 +191,12 @@ Maneuver LoadManeuver(const std::string& path) {
     m.acceptable_objective_change =
         s.NumberOr("acceptable_objective_change", m.acceptable_objective_change, Bounds::Open(0, 1), "");
     m.threads = static_cast<int>(s.Has("threads") ? s.Integer("threads", Bounds::Closed(0, 256), "") : 0);
-    if (s.Has("hessian"))
-      m.hessian = s.Choice("hessian", {"limited_memory", "bfgs"}) == "bfgs" ? optim::HessianApproximation::kDenseBfgs
-                                                                         : optim::HessianApproximation::kLimitedMemory;
+    if (s.Has("hessian")) {
+      const std::string h = s.Choice("hessian", {"limited_memory", "bfgs", "block_bfgs"});
+      m.hessian = h == "bfgs"         ? optim::HessianApproximation::kDenseBfgs
+                  : h == "block_bfgs" ? optim::HessianApproximation::kBlockBfgs
+                                      : optim::HessianApproximation::kLimitedMemory;
+    }
     if (s.Has("neglect_carried_sensitivities")) m.neglect_carried_sensitivities = s.Bool("neglect_carried_sensitivities");
     s.Finish();
   }

@@ -77,8 +77,47 @@ TEST(DampedBfgs, WarmStartKeepsTheGivenMatrix) {
   EXPECT_THROW(DampedBfgs(scale, bad), std::invalid_argument);
 }
 
+// Block-wise BFGS on a partially separable quadratic f = f_1(z0, z1) + f_2(z1, z2) (the blocks
+// overlap in z1, as arcs overlap in T_f): each block takes its own pair per step; with the exact
+// element gradient changes y_b = A_b s_b every block satisfies its secant equation, the assembled
+// matrix is the sum of the blocks, symmetric positive definite, and after two A_b-conjugate steps
+// per block it is the true Hessian A_1 + A_2 (embedded), which one dense BFGS with the same two
+// steps cannot be (it would need three). A block with a variable twice is rejected.
+TEST(BlockBfgs, PartiallySeparableQuadraticIsRecoveredFromFewerSteps) {
+  Eigen::Matrix2d A1, A2;
+  A1 << 3.0, 0.4, 0.4, 2.0;
+  A2 << 2.5, -0.3, -0.3, 4.0;
+  const std::vector<std::vector<int>> blocks = {{0, 1}, {1, 2}};
+  const Eigen::Vector3d scale(1.0, 1.0, 1.0);
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  A.block<2, 2>(0, 0) += A1;
+  A.block<2, 2>(1, 1) += A2;
+  BlockBfgs b(scale, blocks);
+  // Two steps whose parts are conjugate for each block: e0 and e2 along the block ends, then a
+  // step that is A_b-conjugate to them in both blocks (solved for below).
+  const Eigen::Vector3d s1(1.0, 0.0, 1.0);
+  // Block 1 sees (1, 0), block 2 sees (0, 1); a step (a, 1, c) is A_1-conjugate to (1, 0) when
+  // 3a + 0.4 = 0 and A_2-conjugate to (0, 1) when -0.3 + 4c = 0.
+  const Eigen::Vector3d s2(-0.4 / 3.0, 1.0, 0.3 / 4.0);
+  DampedBfgs dense(scale);
+  for (const Eigen::Vector3d& s : {s1, s2}) {
+    const Eigen::Vector2d p1(s(0), s(1)), p2(s(1), s(2));
+    ASSERT_EQ(b.Update(s, {A1 * p1, A2 * p2}), 2);
+    ASSERT_TRUE(dense.Update(s, A * s));
+  }
+  const Eigen::MatrixXd H = b.Hessian();
+  EXPECT_LT((H - A).norm(), 1e-10 * A.norm());
+  EXPECT_LT((H - H.transpose()).norm(), 1e-14);
+  EXPECT_GT((dense.Hessian() - A).norm(), 1e-3 * A.norm());  // one dense pair per step is not enough
+  EXPECT_THROW(BlockBfgs(scale, {{0, 0}}), std::invalid_argument);
+  EXPECT_THROW(BlockBfgs(scale, {{0, 3}}), std::invalid_argument);
+  EXPECT_THROW(b.Update(s1, {A1 * Eigen::Vector2d(1, 0)}), std::invalid_argument);
+}
+
 // The validation problems of test_validation.cpp solved with the dense BFGS Hessian reach the
-// same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method.
+// same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method; so does the block-wise
+// BFGS (one block per arc) by DMS and DSMS. It is refused for DSS, where every coupling between
+// arcs runs through the carried states and would be outside the blocks.
 TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {
   for (ShootingMethod m : {ShootingMethod::kSingle, ShootingMethod::kMultiple, ShootingMethod::kSingleMultiple}) {
     SolverOptions o;
@@ -96,10 +135,22 @@ TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {
     const SolveResult q = solve(br.ocp, *br.flow, o);
     ASSERT_TRUE(q.success()) << q.brief_report();
     EXPECT_NEAR(q.objective, br_reference, 1e-3 * br_reference) << to_string(m);
+    o.hessian = HessianApproximation::kBlockBfgs;
+    if (m == ShootingMethod::kSingle) {  // every coupling runs through the carried states
+      EXPECT_THROW(solve(br.ocp, *br.flow, o), std::invalid_argument);
+      continue;
+    }
+    const SolveResult br_block = solve(br.ocp, *br.flow, o), bd_block = solve(bd.ocp, *bd.flow, o);
+    ASSERT_TRUE(bd_block.success()) << bd_block.brief_report();
+    EXPECT_NEAR(bd_block.objective, bd_reference, 1e-3 * bd_reference) << to_string(m);
+    ASSERT_TRUE(br_block.success()) << br_block.brief_report();
+    EXPECT_NEAR(br_block.objective, br_reference, 1e-3 * br_reference) << to_string(m);
     o.hessian = HessianApproximation::kLimitedMemory;
     const SolveResult lr = solve(bd.ocp, *bd.flow, o), lq = solve(br.ocp, *br.flow, o);
-    std::printf("[dense bfgs] %s: bryson-denham %d iterations (L-BFGS %d), brachistochrone %d (L-BFGS %d)\n",
-                to_string(m), r.iterations, lr.iterations, q.iterations, lq.iterations);
+    std::printf("[dense bfgs] %s: bryson-denham %d iterations (block %d, L-BFGS %d), brachistochrone %d (block %d, "
+                "L-BFGS %d)\n",
+                to_string(m), r.iterations, bd_block.iterations, lr.iterations, q.iterations, br_block.iterations,
+                lq.iterations);
   }
 }
 

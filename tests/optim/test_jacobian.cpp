@@ -2,6 +2,7 @@
 // (re-integrating all arcs: a separate code path from the per-arc FD + chain rule).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -206,6 +207,59 @@ TEST(Jacobian, NeglectedCarriedSensitivities) {
   }
   EXPECT_GT(differing, 0);
   EXPECT_LT(approx.counters().flowmap_evaluations, exact.counters().flowmap_evaluations);
+}
+
+}  // namespace
+}  // namespace proprotor::optim
+
+namespace proprotor::optim {
+namespace {
+
+// The Lagrangian by arc (for the block-wise BFGS): the objective gradient's arc shares add up to
+// the gradient (its linear T_f weight aside), every variable belongs to some arc, and for DMS,
+// whose arcs read only their own variables, each arc's share and each of its rows' Jacobian
+// entries stay within arc_variables() (and, for a gluing row, its own node variable).
+TEST(Jacobian, LagrangianBlocksByArc) {
+  const int arcs = 4;
+  auto p = examples::coupled_test_problem(arcs, 3);
+  for (ShootingMethod method : kMethods) {
+    ShootingTranscription tr(p.ocp, *p.flow, method);
+    const Eigen::VectorXd z = test_point(tr);
+    Eigen::VectorXd g, v;
+    Eigen::MatrixXd by_arc;
+    ASSERT_TRUE(tr.jacobian(z, &g, &v, &by_arc));
+    ASSERT_EQ(by_arc.rows(), tr.num_variables());
+    ASSERT_EQ(by_arc.cols(), arcs);
+    Eigen::VectorXd linear = Eigen::VectorXd::Zero(tr.num_variables());
+    for (int j = 0; j < tr.num_variables(); ++j)
+      if (tr.variable_name(j) == "final_time") linear(j) = p.ocp.final_time_weight;
+    EXPECT_LT((by_arc.rowwise().sum() + linear - g).norm(), 1e-12 * g.norm()) << to_string(method);
+    const std::vector<std::vector<int>> own = tr.arc_variables();
+    ASSERT_EQ(static_cast<int>(own.size()), arcs);
+    std::vector<int> covered(static_cast<size_t>(tr.num_variables()), 0);
+    for (const auto& a : own)
+      for (int j : a) ++covered[static_cast<size_t>(j)];
+    for (int j = 0; j < tr.num_variables(); ++j) EXPECT_GT(covered[static_cast<size_t>(j)], 0) << tr.variable_name(j);
+    const std::vector<int> row_arc = tr.constraint_arc();
+    ASSERT_EQ(static_cast<int>(row_arc.size()), tr.num_constraints());
+    for (int a : row_arc) EXPECT_TRUE(a >= -1 && a < arcs);
+    if (method != ShootingMethod::kMultiple) continue;
+    auto is_own = [&](int k, int j) { return std::binary_search(own[k].begin(), own[k].end(), j); };
+    for (int k = 0; k < arcs; ++k)
+      for (int j = 0; j < tr.num_variables(); ++j)
+        if (by_arc(j, k) != 0.0) {
+          EXPECT_TRUE(is_own(k, j)) << "arc " << k << ", " << tr.variable_name(j);
+        }
+    for (Eigen::Index e = 0; e < v.size(); ++e) {
+      const int r = tr.jacobian_rows()[static_cast<size_t>(e)], j = tr.jacobian_cols()[static_cast<size_t>(e)];
+      const int k = row_arc[static_cast<size_t>(r)];
+      const std::string row = tr.constraint_name(r);
+      if (k < 0 || v(e) == 0.0) continue;
+      const bool own_node = row.rfind("glue[", 0) == 0 && tr.variable_name(j).rfind("node[", 0) == 0 &&
+                            row.substr(4, row.find(']') - 4) == tr.variable_name(j).substr(4, tr.variable_name(j).find(']') - 4);
+      EXPECT_TRUE(is_own(k, j) || own_node) << row << " reads " << tr.variable_name(j);
+    }
+  }
 }
 
 }  // namespace

@@ -130,6 +130,8 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   std::ofstream(dir + "bfgs.yaml") << base + controls + "solver: {hessian: bfgs}\n";
   EXPECT_EQ(LoadManeuver(dir + "bfgs.yaml").hessian, optim::HessianApproximation::kDenseBfgs);
   EXPECT_EQ(LoadManeuver(dir + "ok.yaml").hessian, optim::HessianApproximation::kLimitedMemory);
+  std::ofstream(dir + "block.yaml") << base + controls + "solver: {hessian: block_bfgs}\n";
+  EXPECT_EQ(LoadManeuver(dir + "block.yaml").hessian, optim::HessianApproximation::kBlockBfgs);
   expect_error("hessian.yaml", base + controls + "solver: {hessian: exact}\n", "hessian");
   // The cold guess's pilot law: degrees at the interface, the initial rotor speed by default.
   std::ofstream(dir + "law.yaml") << base + controls +

@@ -7,6 +7,8 @@
 /// accumulates every pair (Nocedal & Wright, "Numerical Optimization", 2nd ed., sec. 6.1), and
 /// Powell's damping (N&W procedure 18.2) keeps it positive definite when s'y is small or negative,
 /// as in dense SQP codes (NPSOL's quasi-Newton Lagrangian Hessian).
+#include <vector>
+
 #include <Eigen/Dense>
 
 namespace proprotor::optim {
@@ -42,6 +44,36 @@ class DampedBfgs {
   int updates_ = 0;
   int damped_ = 0;
   bool warm_ = false;  // started from a given matrix: no identity rescaling
+};
+
+/// Block-wise damped BFGS: the Hessian approximated as a sum of dense blocks on (possibly
+/// overlapping) subsets of the variables, H = sum_b P_b' B_b P_b, each B_b a DampedBfgs with its
+/// own start scaling, updated every iteration with its own part of the step and of the gradient
+/// change. For a Lagrangian that is a sum of parts each depending on a few variables (the arcs of
+/// multiple shooting) every iteration then gives one pair per block instead of one pair in all,
+/// the "high-rank" block updates of multiple-shooting SQP (Bock & Plitt 1984, IFAC World Congress;
+/// partitioned quasi-Newton: Griewank & Toint 1982, Numer. Math. 39).
+class BlockBfgs {
+ public:
+  /// @param scale d > 0 per variable (as DampedBfgs); @param blocks variable indices of each
+  ///        block, each non-empty, in range and without repeats.
+  /// @throws std::invalid_argument otherwise.
+  BlockBfgs(const Eigen::VectorXd& scale, std::vector<std::vector<int>> blocks);
+
+  /// @param s the step (unscaled, all variables); @param y per block, the change of that block's
+  ///        part of the gradient over its own variables (size blocks[b].size()).
+  /// @return how many blocks took their pair (DampedBfgs::Update).
+  int Update(const Eigen::VectorXd& s, const std::vector<Eigen::VectorXd>& y);
+
+  /// The assembled approximation (unscaled, n x n).
+  Eigen::MatrixXd Hessian() const;
+
+  const std::vector<std::vector<int>>& blocks() const { return blocks_; }
+
+ private:
+  Eigen::Index n_;
+  std::vector<std::vector<int>> blocks_;
+  std::vector<DampedBfgs> parts_;
 };
 
 }  // namespace proprotor::optim

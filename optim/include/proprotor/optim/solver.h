@@ -18,6 +18,10 @@ namespace proprotor::optim {
 enum class HessianApproximation {
   kLimitedMemory,  ///< Ipopt's L-BFGS (limited_memory_max_history pairs)
   kDenseBfgs,      ///< DampedBfgs over all variables, every pair kept (bfgs.h)
+  /// BlockBfgs with one block per arc (ShootingTranscription::arc_variables): one pair per arc
+  /// per iteration; cross-arc curvature through carried states is left out (DMS: exact block
+  /// structure; DSMS: approximate; DSS: refused). No warm-start matrix.
+  kBlockBfgs,
 };
 
 /// Solver options (Ceres-style: defaults plus validate()).

@@ -141,10 +141,21 @@ class ShootingTranscription {
   /// J(z) and g(z). @return false (with message()) if a flow-map call failed.
   /// @throws std::invalid_argument if z has the wrong size.
   bool evaluate(const Eigen::VectorXd& z, double* objective, Eigen::VectorXd* constraints);
-  /// Gradient of J (size num_variables()) and Jacobian values of g in the structure order.
+  /// Gradient of J (size num_variables()) and Jacobian values of g in the structure order;
+  /// optionally J's gradient split by arc (num_variables() x N: column k is the gradient of the
+  /// terms arc k evaluates, its rate penalty included; a linear T_f weight is in no column).
   /// @return false (with message()) if a flow-map call failed.
   bool jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* objective_gradient,
-                Eigen::VectorXd* jacobian_values);
+                Eigen::VectorXd* jacobian_values, Eigen::MatrixXd* objective_gradient_by_arc = nullptr);
+
+  /// The Lagrangian by arc, for a block-wise quasi-Newton Hessian (HessianApproximation::
+  /// kBlockBfgs): arc k's part is its share of J plus the constraints that read its outputs or
+  /// controls (constraint_arc(), -1 for none), and its own variables (arc_variables(), sorted)
+  /// are T_f, its knots and its start state's variables. Arcs overlap in T_f and their boundary
+  /// knots. What a later arc's rows owe to earlier variables through carried states (DSS, DSMS)
+  /// is outside every block.
+  std::vector<std::vector<int>> arc_variables() const;
+  std::vector<int> constraint_arc() const;
   /// Reason of the last failure.
   const std::string& message() const;
 
