@@ -1,6 +1,6 @@
 #pragma once
 /// @file Solve an OptimalControlProblem by DSS, DMS or DSMS with Ipopt (interior point,
-/// quasi-Newton Hessian: Ipopt's limited-memory BFGS or a dense damped BFGS). Ipopt stays
+/// quasi-Newton Hessian: Ipopt's limited-memory BFGS, a dense or a block-wise damped BFGS). Ipopt stays
 /// behind this header.
 #include <map>
 #include <string>
