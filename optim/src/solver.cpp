@@ -41,6 +41,9 @@ std::string SolverOptions::validate() const {
   if (print_level < 0 || print_level > 12) return "print_level must be in [0, 12]";
   if (limited_memory_max_history < 1) return "limited_memory_max_history must be >= 1";
   if (trajectory_samples_per_arc < 1) return "trajectory_samples_per_arc must be >= 1";
+  if (hessian == HessianApproximation::kBlockBfgs && method == ShootingMethod::kSingle)
+    return "the block-wise BFGS (hessian kBlockBfgs) needs DMS or DSMS: for DSS every coupling between arcs runs "
+           "through the carried states, outside its blocks";
   return {};
 }
 
@@ -422,10 +425,6 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
         std::to_string(tr.num_variables()) + " variables); reuse them only with the same method "
         "and problem");
   const Eigen::Index nv = tr.num_variables();
-  if (options.hessian == HessianApproximation::kBlockBfgs && options.method == ShootingMethod::kSingle)
-    throw std::invalid_argument(
-        "SolverOptions: the block-wise BFGS needs DMS or DSMS (for DSS every coupling between arcs runs through the "
-        "carried states, outside its blocks)");
   if (options.warm_start_hessian.size() > 0 &&
       (options.hessian != HessianApproximation::kDenseBfgs || options.warm_start_hessian.rows() != nv ||
        options.warm_start_hessian.cols() != nv))
