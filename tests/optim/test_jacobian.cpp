@@ -255,8 +255,10 @@ TEST(Jacobian, LagrangianBlocksByArc) {
       const int k = row_arc[static_cast<size_t>(r)];
       const std::string row = tr.constraint_name(r);
       if (k < 0 || v(e) == 0.0) continue;
-      const bool own_node = row.rfind("glue[", 0) == 0 && tr.variable_name(j).rfind("node[", 0) == 0 &&
-                            row.substr(4, row.find(']') - 4) == tr.variable_name(j).substr(4, tr.variable_name(j).find(']') - 4);
+      // A gluing row glue[i] reads its own node variable node[i] (linearly), outside arc i-1's block.
+      auto bracket = [](const std::string& name) { return name.substr(name.find('['), name.find(']') - name.find('[') + 1); };
+      const std::string var = tr.variable_name(j);
+      const bool own_node = row.rfind("glue[", 0) == 0 && var.rfind("node[", 0) == 0 && bracket(row) == bracket(var);
       EXPECT_TRUE(is_own(k, j) || own_node) << row << " reads " << tr.variable_name(j);
     }
   }
