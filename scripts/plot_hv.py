@@ -5,7 +5,9 @@
 
 Draws, against the initial forward speed (kt), the lower branch (branch "lower") and the upper
 branch (branch "upper": the higher of RTO upper and CTO) as H(0) in m and ft, helicopter mode
-solid and DNAC dashed; only converged points. The avoid region between the branches is shaded.
+solid and DNAC dashed, through the converged points; points stopped by their time or iteration
+limit (not converged, their H(0) not the branch's) as hollow markers. The avoid region between
+the converged branches is shaded. The speed axis spans every row of the file.
 Errors (missing file, bad header) -> message on stderr, exit 2.
 """
 import argparse
@@ -43,23 +45,33 @@ def main():
     for dnac, style, label in (("0", "-", "helicopter mode"), ("1", "--", "DNAC")):
         curves = {}
         for branch in ("lower", "upper"):
-            pts = sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
-                         if r["branch"] == branch and r["dnac"] == dnac and r["status"] in ("converged", "acceptable"))
+            def points(statuses):
+                return sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
+                              if r["branch"] == branch and r["dnac"] == dnac and r["status"] in statuses)
+            pts = points(("converged", "acceptable"))
             if pts:
                 curves[branch] = pts
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", color=colors[branch],
                         label=f"{branch} branch, {label}")
+            open_pts = points(("time_limit", "iteration_limit"))
+            if open_pts:
+                ax.plot([p[0] for p in open_pts], [p[1] for p in open_pts], linestyle="none", marker="o",
+                        mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (limit reached)")
         if "lower" in curves and "upper" in curves:
             lo, up = dict(curves["lower"]), dict(curves["upper"])
             v = sorted(set(lo) & set(up))
             ax.fill_between(v, [lo[x] for x in v], [up[x] for x in v], color="0.85" if dnac == "0" else "0.92",
                             zorder=0)
+    speeds = [float(r["speed_kt"]) for r in rows]
+    if speeds:
+        pad = max(1.0, 0.05 * (max(speeds) - min(speeds)))
+        ax.set_xlim(min(speeds) - pad, max(speeds) + pad)
     ax.set_xlabel("initial forward speed, kt")
     ax.set_ylabel("initial height H(0), m")
     sec = ax.secondary_yaxis("right", functions=(lambda m: m / FT, lambda ft: ft * FT))
     sec.set_ylabel("ft")
     ax.grid(True, alpha=0.3)
-    ax.set_ylim(bottom=0)
+    ax.set_ylim(0, 1.25 * ax.get_ylim()[1])  # room for the legend above the curves
     if ax.get_legend_handles_labels()[0]:
         ax.legend()
     ax.set_title(a.title or "H-V diagram")
