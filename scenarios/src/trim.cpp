@@ -463,6 +463,10 @@ TrimResult Trim(const multibody::VehicleConfig& vehicle, const AircraftOptions& 
 TrimResult TrimByContinuation(const multibody::VehicleConfig& vehicle, const AircraftOptions& options,
                               const TrimCondition& condition, const TrimOptions& trim_options, const TrimResult* start) {
   const double step_mps = 20 * 1852.0 / 3600.0, min_step_mps = step_mps / 8;
+  // A direct trim is trusted only within 10 kt of its start (or of hover): from the default guess
+  // the XV-15 at 20 and 30 kt (kappa_i 1.09, 500 ft) ran 30 iterations into no trim (collective
+  // 18 deg, 3,451 hp, residual 6e-2), where the 20-kt step from the hover trim converges in 6.
+  const double direct_mps = 10 * 1852.0 / 3600.0;
   const bool start_usable = start != nullptr && start->converged && start->orbit_state.size() > 0 &&
                             start->condition.nacelle_rad == condition.nacelle_rad &&
                             start->condition.flap_rad == condition.flap_rad &&
@@ -470,7 +474,7 @@ TrimResult TrimByContinuation(const multibody::VehicleConfig& vehicle, const Air
                             start->condition.sideslip_rad == condition.sideslip_rad &&
                             start->condition.height_m == condition.height_m;
   const double v0 = start_usable ? start->condition.speed_mps : 0.0;
-  if (condition.nacelle_rad < 80 * kPi / 180 || std::abs(condition.speed_mps - v0) <= 1.5 * step_mps)
+  if (condition.nacelle_rad < 80 * kPi / 180 || std::abs(condition.speed_mps - v0) <= direct_mps)
     return Trim(vehicle, options, condition, trim_options, start_usable ? start : nullptr);
   TrimResult previous;
   if (start_usable) {

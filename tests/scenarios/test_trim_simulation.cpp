@@ -114,6 +114,24 @@ TEST(Trim, HelicopterModeSpeedsAndPowerBucket) {
   }
 }
 
+// A sweep point trimmed on its own (no previous point): the H-V sweep's 20-kt point, with the
+// maneuvers' induced-power factor. From the momentum-theory start a direct trim ran 30 iterations
+// into no trim there (collective 18 deg, 3,451 hp, residual 6e-2); TrimByContinuation now takes
+// it from the hover trim. Reference: the same condition by continuation in `proprotor trim`
+// (0, 10, 20 kt): 1,590 hp, within 1 %.
+TEST(Trim, ContinuationReachesASweepPointWithoutAStart) {
+  AircraftOptions options;
+  options.induced_power_factor = 1.09;
+  TrimCondition c;
+  c.speed_mps = 20 * kKnot;
+  c.height_m = kHoverHeight_m;
+  c.nacelle_rad = 90 * kDeg;
+  const TrimResult r = TrimByContinuation(Xv15(), options, c);
+  ExpectTrimmed(r);
+  EXPECT_EQ(r.condition.speed_mps, c.speed_mps);
+  EXPECT_NEAR(r.total_power_W / kHorsepower, 1590, 0.01 * 1590);
+}
+
 // Conversion: nacelles 60 deg at 140 kt, inside the XV-15 conversion corridor (TM-81244). The wing
 // carries most of the weight; the rotors about a third (at 100 kt the trim needs less blade pitch
 // than this vehicle file's lever gives: docs/trim_simulation.md "Known limits").

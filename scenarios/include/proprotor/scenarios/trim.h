@@ -108,7 +108,7 @@ TrimResult Trim(const multibody::VehicleConfig& vehicle, const AircraftOptions& 
 /// is reached in steps of at most 20 kt, each point starting from the previous one: from `start`
 /// when it is a converged trim at the same nacelle angle, flap, climb, sideslip and height, else
 /// from hover. A failed step is retried at half length (down to 2.5 kt). Otherwise (conversion,
-/// airplane mode, or within 30 kt of the start) Trim() directly, from `start` if given.
+/// airplane mode, or within 10 kt of the start) Trim() directly, from `start` if given.
 /// Returns the last point: the requested condition, or the point where continuation stopped
 /// (not converged, with the speed it stopped at in the message).
 TrimResult TrimByContinuation(const multibody::VehicleConfig& vehicle, const AircraftOptions& options,
