@@ -285,6 +285,15 @@ class ShootingNlp : public Ipopt::TNLP {
     lambda_final_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
     obj_final_ = obj_value;
     finalized_ = true;
+    // Stationarity residual at the returned point, from the Jacobian Ipopt had evaluated there
+    // (for the last iterate's output line; a stop at a trial point leaves it empty).
+    if (jac_valid_ && jac_z_ == x_final_) {
+      lagrangian_gradient_ = grad_ - zl_final_ + zu_final_;
+      const auto& r = tr_->jacobian_rows();
+      const auto& c = tr_->jacobian_cols();
+      for (size_t e = 0; e < r.size(); ++e)
+        lagrangian_gradient_(c[e]) += jac_(static_cast<Eigen::Index>(e)) * lambda_final_(r[e]);
+    }
   }
 
   int iterations_ = 0;
@@ -292,7 +301,7 @@ class ShootingNlp : public Ipopt::TNLP {
   bool finalized_ = false;
   bool last_eval_failed_ = false;
   std::string last_failure_;
-  Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_;
+  Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_, lagrangian_gradient_;
   double obj_final_ = 0;
   Eigen::MatrixXd hessian() const { return bfgs_ ? bfgs_->Hessian() : Eigen::MatrixXd(); }
 
@@ -529,6 +538,15 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     result.constraint_multipliers = nlp->lambda_final_;
     result.lower_bound_multipliers = nlp->zl_final_;
     result.upper_bound_multipliers = nlp->zu_final_;
+    result.lagrangian_gradient = nlp->lagrangian_gradient_;
+  }
+  if (result.lagrangian_gradient.size() > 0) {
+    // Ipopt's dual infeasibility per variable: the scaled problem's Lagrangian gradient.
+    const Eigen::VectorXd scaled =
+        result.lagrangian_gradient.cwiseProduct(tr.variable_typical()).cwiseAbs() / tr.objective_typical();
+    Eigen::Index j = 0;
+    result.dual_infeasibility = scaled.maxCoeff(&j);
+    result.worst_dual_variable = tr.variable_name(static_cast<int>(j));
   }
   result.hessian = nlp->hessian();
   for (int j = 0; j < tr.num_variables(); ++j) result.variable_names.push_back(tr.variable_name(j));

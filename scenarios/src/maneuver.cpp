@@ -593,6 +593,8 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
       {"objective", s.objective},
       {"constraint_violation", s.constraint_violation},
       {"solver_worst_constraint", s.worst_constraint},
+      {"dual_infeasibility", std::isfinite(s.dual_infeasibility) ? nlohmann::json(s.dual_infeasibility) : nlohmann::json(nullptr)},
+      {"worst_dual_variable", s.worst_dual_variable},
       {"history_violation", r.history_violation},
       {"worst_constraint", r.worst_constraint},
       {"iterations", s.iterations},
@@ -700,7 +702,10 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   out << "optimize " << m.name << " at " << m.trim.speed_mps / kKnot << " kt: " << r.solve.brief_report() << '\n'
       << "H0 = " << r.initial_height_m << " m, Tf = " << r.solve.final_time << " s, worst bound violation in the time "
       << "history " << r.history_violation << (r.worst_constraint.empty() ? "" : " (" + r.worst_constraint + ")")
-      << ", " << r.wall_time_s << " s\n";
+      << ", " << r.wall_time_s << " s";
+  if (std::isfinite(r.solve.dual_infeasibility))
+    out << ", dual infeasibility " << r.solve.dual_infeasibility << " (scaled, " << r.solve.worst_dual_variable << ")";
+  out << '\n';
   for (const auto& p : WriteManeuverResult(dir, vehicle, m, r)) out << "wrote " << p << '\n';
   if (!(a.options.count("plots") && a.options.at("plots") == "0") && r.rows.rows() > 1) {
     if (RunPlotScript("plot_simulation.py", {dir + "/maneuver.csv", dir, "--title", m.name, "--bounds",

@@ -1,6 +1,8 @@
 // Solver behaviour: statuses instead of exceptions, warm start, pass-through options, results.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "proprotor/optim/example_problems.h"
@@ -148,6 +150,31 @@ TEST(Solver, ResultCarriesTrajectoriesAndCounts) {
   EXPECT_GT(r.jacobian_evaluations, 0);
   EXPECT_GT(r.wall_seconds.total, 0.0);
   EXPECT_EQ(r.num_gluing_constraints, 3 * 3);
+  // Stationarity at the returned point: zero at the optimum (Ipopt's tol 1e-8 on the scaled
+  // NLP), and far from it after 3 iterations, where it names a variable.
+  ASSERT_EQ(r.lagrangian_gradient.size(), r.num_variables);
+  EXPECT_LT(r.dual_infeasibility, 1e-6);
+  o.max_iterations = 3;
+  const std::string log = ::testing::TempDir() + "dual_infeasibility_ipopt.out";
+  o.ipopt_string_options["output_file"] = log;
+  o.ipopt_integer_options["file_print_level"] = 5;
+  const SolveResult early = solve(p.ocp, *p.flow, o);
+  ASSERT_EQ(early.status, SolveStatus::kIterationLimit);
+  EXPECT_GT(early.dual_infeasibility, 1e-3);
+  EXPECT_FALSE(early.worst_dual_variable.empty());
+  // It is Ipopt's own inf_du of the last iterate (printed to 3 digits), computed independently.
+  std::ifstream in(log);
+  std::string line;
+  double inf_du = -1;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    int iter;
+    double obj, inf_pr;
+    if (f >> iter >> obj >> inf_pr >> inf_du && iter == 3) break;
+    inf_du = -1;
+  }
+  ASSERT_GT(inf_du, 0) << "no iteration-3 line in " << log;
+  EXPECT_NEAR(early.dual_infeasibility, inf_du, 5e-3 * inf_du);
 }
 
 }  // namespace

@@ -255,6 +255,13 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
   const ManeuverResult r = SolveManeuver(LoadVehicle(m.vehicle_file), m);
   ASSERT_TRUE(r.solve.success()) << r.solve.brief_report();
   WriteManeuverResult(dir, LoadVehicle(m.vehicle_file), m, r);
+  {
+    // summary.json names the variable where stationarity fails most (why a solve is not converged).
+    std::ifstream sf(dir + "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(sf);
+    EXPECT_DOUBLE_EQ(summary.at("dual_infeasibility").get<double>(), r.solve.dual_infeasibility);
+    EXPECT_FALSE(summary.at("worst_dual_variable").get<std::string>().empty());
+  }
   const auto csv = ReadCsv(dir + "maneuver.csv");
   for (const char* c : {"time_s", "H_m", "VZ_mps", "NR_pct", "collective_pct"}) ASSERT_TRUE(csv.count(c)) << c;
   const auto& H = csv.at("H_m");

@@ -2,6 +2,7 @@
 /// @file Solve an OptimalControlProblem by DSS, DMS or DSMS with Ipopt (interior point,
 /// quasi-Newton Hessian: Ipopt's limited-memory BFGS, a dense or a block-wise damped BFGS). Ipopt stays
 /// behind this header.
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -113,6 +114,13 @@ struct SolveResult {
   Eigen::VectorXd constraint_multipliers;
   Eigen::VectorXd lower_bound_multipliers;
   Eigen::VectorXd upper_bound_multipliers;
+  /// Stationarity residual at the returned point, grad J + J_g^T lambda - z_L + z_U (unscaled,
+  /// per variable); empty when Ipopt stopped at a point whose Jacobian was not evaluated.
+  Eigen::VectorXd lagrangian_gradient;
+  /// Its largest entry in Ipopt's scaled NLP (times the variable's typical value over the
+  /// objective's; Ipopt's inf_du without its multiplier-size factor s_d), and the variable.
+  double dual_infeasibility = std::numeric_limits<double>::quiet_NaN();
+  std::string worst_dual_variable;
   /// kDenseBfgs: the BFGS approximation of the Lagrangian Hessian at the end (n x n, unscaled),
   /// for SolverOptions::warm_start_hessian; empty otherwise.
   Eigen::MatrixXd hessian;
