@@ -118,7 +118,8 @@ struct SolveResult {
   /// per variable); empty when Ipopt stopped at a point whose Jacobian was not evaluated.
   Eigen::VectorXd lagrangian_gradient;
   /// Its largest entry in Ipopt's scaled NLP (times the variable's typical value over the
-  /// objective's; Ipopt's inf_du without its multiplier-size factor s_d), and the variable.
+  /// objective's): Ipopt's printed inf_du (its overall NLP error divides that by s_d >= 1, from
+  /// the multipliers' size), and the variable.
   double dual_infeasibility = std::numeric_limits<double>::quiet_NaN();
   std::string worst_dual_variable;
   /// kDenseBfgs: the BFGS approximation of the Lagrangian Hessian at the end (n x n, unscaled),
