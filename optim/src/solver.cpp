@@ -240,12 +240,8 @@ class ShootingNlp : public Ipopt::TNLP {
       }
       block_bfgs_->Update(jac_z_ - bfgs_z_, y);
     } else if (jac_z_ != bfgs_z_) {
-      auto lagrangian_gradient = [&](const Eigen::VectorXd& grad, const Eigen::VectorXd& jac) {
-        Eigen::VectorXd gl = obj_factor * grad;
-        for (size_t e = 0; e < r.size(); ++e) gl(c[e]) += jac(static_cast<Eigen::Index>(e)) * lam(r[e]);
-        return gl;
-      };
-      bfgs_->Update(jac_z_ - bfgs_z_, lagrangian_gradient(grad_, jac_) - lagrangian_gradient(bfgs_grad_, bfgs_jac_));
+      bfgs_->Update(jac_z_ - bfgs_z_, LagrangianGradient(obj_factor, grad_, jac_, lam) -
+                                          LagrangianGradient(obj_factor, bfgs_grad_, bfgs_jac_, lam));
     }
     bfgs_z_ = jac_z_;
     bfgs_grad_ = grad_;
@@ -288,11 +284,7 @@ class ShootingNlp : public Ipopt::TNLP {
     // Stationarity residual at the returned point, from the Jacobian Ipopt had evaluated there
     // (for the last iterate's output line; a stop at a trial point leaves it empty).
     if (jac_valid_ && jac_z_ == x_final_) {
-      lagrangian_gradient_ = grad_ - zl_final_ + zu_final_;
-      const auto& r = tr_->jacobian_rows();
-      const auto& c = tr_->jacobian_cols();
-      for (size_t e = 0; e < r.size(); ++e)
-        lagrangian_gradient_(c[e]) += jac_(static_cast<Eigen::Index>(e)) * lambda_final_(r[e]);
+      lagrangian_gradient_ = LagrangianGradient(1.0, grad_, jac_, lambda_final_) - zl_final_ + zu_final_;
     }
   }
 
@@ -309,6 +301,15 @@ class ShootingNlp : public Ipopt::TNLP {
   // Our own quasi-Newton matrix handed to Ipopt as its exact Hessian (not Ipopt's L-BFGS).
   bool quasi_newton() const { return options_.hessian != HessianApproximation::kLimitedMemory; }
   bool block() const { return options_.hessian == HessianApproximation::kBlockBfgs; }
+  // obj_factor grad J + J_g^T lambda, the Jacobian values in the transcription's structure order.
+  Eigen::VectorXd LagrangianGradient(double obj_factor, const Eigen::VectorXd& grad, const Eigen::VectorXd& jac,
+                                     const Eigen::Ref<const Eigen::VectorXd>& lambda) const {
+    const auto& r = tr_->jacobian_rows();
+    const auto& c = tr_->jacobian_cols();
+    Eigen::VectorXd gl = obj_factor * grad;
+    for (size_t e = 0; e < r.size(); ++e) gl(c[e]) += jac(static_cast<Eigen::Index>(e)) * lambda(r[e]);
+    return gl;
+  }
   Eigen::VectorXd map(const Number* x, Index n) const {
     return Eigen::Map<const Eigen::VectorXd>(x, n);
   }

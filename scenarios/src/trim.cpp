@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "proprotor/multibody/ode_integrator.h"
+#include "proprotor/scenarios/units.h"
 
 namespace proprotor::scenarios {
 
@@ -462,11 +463,11 @@ TrimResult Trim(const multibody::VehicleConfig& vehicle, const AircraftOptions& 
 
 TrimResult TrimByContinuation(const multibody::VehicleConfig& vehicle, const AircraftOptions& options,
                               const TrimCondition& condition, const TrimOptions& trim_options, const TrimResult* start) {
-  const double step_mps = 20 * 1852.0 / 3600.0, min_step_mps = step_mps / 8;
+  const double step_mps = 20 * kKnot, min_step_mps = step_mps / 8;
   // A direct trim is trusted only within 10 kt of its start (or of hover): from the default guess
   // the XV-15 at 20 and 30 kt (kappa_i 1.09, 500 ft) ran 30 iterations into no trim (collective
   // 18 deg, 3,451 hp, residual 6e-2), where the 20-kt step from the hover trim converges in 6.
-  const double direct_mps = 10 * 1852.0 / 3600.0;
+  const double direct_mps = 10 * kKnot;
   const bool start_usable = start != nullptr && start->converged && start->orbit_state.size() > 0 &&
                             start->condition.nacelle_rad == condition.nacelle_rad &&
                             start->condition.flap_rad == condition.flap_rad &&
