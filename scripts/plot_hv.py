@@ -6,7 +6,7 @@
 Draws, against the initial forward speed (kt), the lower branch (branch "lower") and the upper
 branch (branch "upper": the higher of RTO upper and CTO) as H(0) in m and ft, helicopter mode
 solid and DNAC dashed, through the converged points; points stopped by their time or iteration
-limit (not converged, their H(0) not the branch's) as hollow markers. The avoid region between
+limit or interrupted (not converged, their H(0) not the branch's) as hollow markers. The avoid region between
 the converged branches is shaded. The speed axis spans every row of the file.
 Errors (missing file, bad header) -> message on stderr, exit 2.
 """
@@ -53,10 +53,10 @@ def main():
                 curves[branch] = pts
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", color=colors[branch],
                         label=f"{branch} branch, {label}")
-            open_pts = points(("time_limit", "iteration_limit"))
+            open_pts = points(("time_limit", "iteration_limit", "interrupted"))
             if open_pts:
                 ax.plot([p[0] for p in open_pts], [p[1] for p in open_pts], linestyle="none", marker="o",
-                        mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (limit reached)")
+                        mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (stopped early)")
         if "lower" in curves and "upper" in curves:
             lo, up = dict(curves["lower"]), dict(curves["upper"])
             v = sorted(set(lo) & set(up))

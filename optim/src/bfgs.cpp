@@ -1,5 +1,6 @@
 #include "proprotor/optim/bfgs.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -53,6 +54,45 @@ bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd
 }
 
 Eigen::MatrixXd DampedBfgs::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
+
+DenseSr1::DenseSr1(Eigen::VectorXd scale) : d_(std::move(scale)) {
+  if (!(d_.size() > 0 && d_.allFinite() && d_.minCoeff() > 0))
+    throw std::invalid_argument("DenseSr1: scale must be non-empty, finite and > 0");
+  b_ = Eigen::MatrixXd::Identity(d_.size(), d_.size());
+}
+
+DenseSr1::DenseSr1(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian) : DenseSr1(std::move(scale)) {
+  if (hessian.rows() != d_.size() || hessian.cols() != d_.size() || !hessian.allFinite())
+    throw std::invalid_argument("DenseSr1: the start Hessian must be finite and " + std::to_string(d_.size()) +
+                                " x " + std::to_string(d_.size()));
+  const Eigen::VectorXd inv = d_.cwiseInverse();
+  b_ = inv.asDiagonal() * hessian * inv.asDiagonal();
+  b_ = 0.5 * (b_ + b_.transpose());
+  warm_ = true;
+}
+
+bool DenseSr1::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& y_unscaled) {
+  if (s_unscaled.size() != d_.size() || y_unscaled.size() != d_.size())
+    throw std::invalid_argument("DenseSr1::Update: s and y must have the size of the scale vector");
+  if (!s_unscaled.allFinite() || !y_unscaled.allFinite()) return false;
+  const Eigen::VectorXd s = d_.cwiseProduct(s_unscaled);
+  const Eigen::VectorXd y = y_unscaled.cwiseQuotient(d_);
+  if (!(s.squaredNorm() > 0)) return false;
+  const double sy = s.dot(y);
+  if (updates_ == 0 && skipped_ == 0 && !warm_ && sy > 0) b_ *= y.squaredNorm() / sy;
+  const Eigen::VectorXd r = y - b_ * s;
+  const double rs = r.dot(s);
+  if (!(std::abs(rs) >= 1e-8 * s.norm() * r.norm()) || r.norm() == 0) {
+    ++skipped_;
+    return false;
+  }
+  b_.noalias() += (r * r.transpose()) / rs;
+  b_ = 0.5 * (b_ + b_.transpose());
+  ++updates_;
+  return true;
+}
+
+Eigen::MatrixXd DenseSr1::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
 
 namespace {
 Eigen::VectorXd Gather(const Eigen::VectorXd& v, const std::vector<int>& at) {

@@ -24,6 +24,7 @@ const char* to_string(SolveStatus status) {
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kIterationLimit: return "iteration_limit";
     case SolveStatus::kTimeLimit: return "time_limit";
+    case SolveStatus::kInterrupted: return "interrupted";
     case SolveStatus::kIntegratorFailure: return "integrator_failure";
     case SolveStatus::kSolverFailure: return "solver_failure";
   }
@@ -187,7 +188,8 @@ class ShootingNlp : public Ipopt::TNLP {
     return true;
   }
 
-  // Dense or block-wise BFGS Hessian (SolverOptions::hessian = kDenseBfgs, kBlockBfgs), lower
+  // Dense BFGS / SR1 or block-wise BFGS Hessian (SolverOptions::hessian = kDenseBfgs, kDenseSr1,
+  // kBlockBfgs), lower
   // triangle row by row. Each new point adds the pair s = z - z_prev, y = grad L(z) - grad L(z_prev)
   // with the multipliers of this call at both points (Nocedal & Wright eq. 18.13); kBlockBfgs
   // splits y by arc (ShootingTranscription::arc_variables, constraint_arc). Ipopt has evaluated
@@ -218,8 +220,12 @@ class ShootingNlp : public Ipopt::TNLP {
           for (size_t i = 0; i < block_bfgs_->blocks()[b].size(); ++i)
             local_[b][static_cast<size_t>(block_bfgs_->blocks()[b][i])] = static_cast<int>(i);
       } else {
-        bfgs_ = options_.warm_start_hessian.size() > 0 ? std::make_unique<DampedBfgs>(scale, options_.warm_start_hessian)
-                                                       : std::make_unique<DampedBfgs>(scale);
+        const bool warm = options_.warm_start_hessian.size() > 0;
+        if (options_.hessian == HessianApproximation::kDenseSr1)
+          bfgs_ = warm ? std::make_unique<DenseSr1>(scale, options_.warm_start_hessian) : std::make_unique<DenseSr1>(scale);
+        else
+          bfgs_ = warm ? std::make_unique<DampedBfgs>(scale, options_.warm_start_hessian)
+                       : std::make_unique<DampedBfgs>(scale);
       }
     } else if (jac_z_ != bfgs_z_ && block()) {
       const auto& blocks = block_bfgs_->blocks();
@@ -268,6 +274,10 @@ class ShootingNlp : public Ipopt::TNLP {
       time_limit_hit_ = true;
       return false;
     }
+    if (options_.stop_requested != nullptr && options_.stop_requested->load()) {
+      interrupted_ = true;
+      return false;
+    }
     return true;
   }
 
@@ -290,6 +300,7 @@ class ShootingNlp : public Ipopt::TNLP {
 
   int iterations_ = 0;
   bool time_limit_hit_ = false;
+  bool interrupted_ = false;
   bool finalized_ = false;
   bool last_eval_failed_ = false;
   std::string last_failure_;
@@ -341,7 +352,7 @@ class ShootingNlp : public Ipopt::TNLP {
   const SolverOptions& options_;
   Clock::time_point start_;
   Eigen::VectorXd xl_, xu_, gl_, gu_, g_, grad_, jac_, jac_z_;
-  std::unique_ptr<DampedBfgs> bfgs_;                // kDenseBfgs only, made at the first eval_h
+  std::unique_ptr<DenseQuasiNewton> bfgs_;          // kDenseBfgs, kDenseSr1 only, made at the first eval_h
   std::unique_ptr<BlockBfgs> block_bfgs_;           // kBlockBfgs only, made at the first eval_h
   std::vector<int> row_arc_;                        // kBlockBfgs: constraint_arc()
   std::vector<std::vector<int>> local_;             // kBlockBfgs: per block, variable -> position or -1
@@ -388,7 +399,8 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
     }
   std::ostringstream say;
   say << "multipliers of " << nc << "/" << m << " constraints and " << nv << "/" << n << " variables";
-  if (options->hessian == HessianApproximation::kDenseBfgs && previous.hessian.rows() == static_cast<Eigen::Index>(previous.variable_names.size())) {
+  const bool dense = options->hessian == HessianApproximation::kDenseBfgs || options->hessian == HessianApproximation::kDenseSr1;
+  if (dense && previous.hessian.rows() == static_cast<Eigen::Index>(previous.variable_names.size())) {
     // Carried entries as they are; a new variable gets the mean carried diagonal in the scaled
     // variables (1/typical), i.e. a curvature of the same size as its neighbours'.
     const Eigen::VectorXd typ = tr.variable_typical();
@@ -405,8 +417,13 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
       for (int k = 0; k < n; ++k)
         if (const int b = from_v[static_cast<size_t>(k)]; b >= 0) h(j, k) = previous.hessian(a, b);
     }
-    options->warm_start_hessian = h;
-    say << ", BFGS matrix";
+    // An SR1 matrix may be indefinite: the damped BFGS cannot start from it.
+    if (options->hessian == HessianApproximation::kDenseSr1 || Eigen::LLT<Eigen::MatrixXd>(h).info() == Eigen::Success) {
+      options->warm_start_hessian = h;
+      say << (options->hessian == HessianApproximation::kDenseSr1 ? ", SR1 matrix" : ", BFGS matrix");
+    } else {
+      say << ", not its matrix (not positive definite, so no BFGS start)";
+    }
   }
   return say.str();
 }
@@ -436,9 +453,10 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
         "and problem");
   const Eigen::Index nv = tr.num_variables();
   if (options.warm_start_hessian.size() > 0 &&
-      (options.hessian != HessianApproximation::kDenseBfgs || options.warm_start_hessian.rows() != nv ||
+      ((options.hessian != HessianApproximation::kDenseBfgs && options.hessian != HessianApproximation::kDenseSr1) ||
+       options.warm_start_hessian.rows() != nv ||
        options.warm_start_hessian.cols() != nv))
-    throw std::invalid_argument("SolverOptions: a warm-start Hessian needs the dense BFGS and " + std::to_string(nv) +
+    throw std::invalid_argument("SolverOptions: a warm-start Hessian needs the dense BFGS or SR1 and " + std::to_string(nv) +
                                 " x " + std::to_string(nv) + " (the NLP's variables)");
   result.wall_seconds.setup = seconds_since(t_start);
 
@@ -519,7 +537,9 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     case Ipopt::Maximum_Iterations_Exceeded: result.status = SolveStatus::kIterationLimit; break;
     case Ipopt::Maximum_CpuTime_Exceeded: result.status = SolveStatus::kTimeLimit; break;
     case Ipopt::User_Requested_Stop:
-      result.status = nlp->time_limit_hit_ ? SolveStatus::kTimeLimit : SolveStatus::kSolverFailure;
+      result.status = nlp->time_limit_hit_ ? SolveStatus::kTimeLimit
+                      : nlp->interrupted_  ? SolveStatus::kInterrupted
+                                           : SolveStatus::kSolverFailure;
       break;
     default: result.status = SolveStatus::kSolverFailure; break;
   }

@@ -16,6 +16,7 @@
 
 #include "proprotor/scenarios/cli.h"
 #include "proprotor/scenarios/fan_plot.h"
+#include "proprotor/scenarios/interrupt.h"
 #include "proprotor/scenarios/maneuver.h"
 #include "proprotor/scenarios/units.h"
 #include "proprotor/scenarios/vehicle_loader.h"
@@ -229,6 +230,10 @@ class Sweep {
       const std::string point_dir = dir_ + "/points/" + tag.str();
       {
         std::lock_guard<std::mutex> lock(mutex_);
+        if (InterruptFlag().load()) {
+          out_ << "hv: interrupted; " << m.name << " starts no new point (a rerun resumes)\n" << std::flush;
+          return;
+        }
         if (Met(*c.mode, v)) {
           out_ << "hv: " << c.mode->name << " branches met below " << v << " kt; " << m.name << " stops\n" << std::flush;
           total_ -= static_cast<int>(std::count_if(s_.speeds_kt.begin(), s_.speeds_kt.end(), [&](double u) { return u >= v; }));
@@ -241,9 +246,10 @@ class Sweep {
           continue;
         }
         ++running_;
-        // A point stopped by its time or iteration limit continues from where it stopped (its own
-        // solution.json, multipliers and BFGS matrix included), not from the neighbour again.
-        if (done && (done->status == "time_limit" || done->status == "iteration_limit") &&
+        // A point stopped by its time or iteration limit or interrupted continues from where it
+        // stopped (its own solution.json, multipliers and BFGS matrix included), not from the
+        // neighbour again.
+        if (done && (done->status == "time_limit" || done->status == "iteration_limit" || done->status == "interrupted") &&
             std::filesystem::exists(point_dir + "/solution.json")) {
           previous = ReadManeuverSolution(point_dir + "/solution.json");
           out_ << "hv: " << tag.str() << " continues from its " << done->status << " point\n" << std::flush;
@@ -314,6 +320,7 @@ int RunHvCommand(const std::vector<std::string>& args, std::ostream& out) {
   out << "hv " << s.name << ": " << s.speeds_kt.size() << " speeds, " << s.modes.size() << " modes, results in " << dir
       << "/hv.csv\n"
       << std::flush;
+  InstallInterruptHandler();
   Sweep sweep(s, dir, out);
   const int rc = sweep.Run();
   out << "wrote " << dir << "/hv.csv\n";

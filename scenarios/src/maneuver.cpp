@@ -19,6 +19,7 @@
 #include "proprotor/scenarios/cli.h"
 #include "proprotor/scenarios/fan_plot.h"
 #include "proprotor/scenarios/input_error.h"
+#include "proprotor/scenarios/interrupt.h"
 #include "proprotor/scenarios/pilot_law.h"
 #include "proprotor/scenarios/simulation.h"
 #include "proprotor/scenarios/trim_command.h"
@@ -192,8 +193,9 @@ Maneuver LoadManeuver(const std::string& path) {
         s.NumberOr("acceptable_objective_change", m.acceptable_objective_change, Bounds::Open(0, 1), "");
     m.threads = static_cast<int>(s.Has("threads") ? s.Integer("threads", Bounds::Closed(0, 256), "") : 0);
     if (s.Has("hessian")) {
-      const std::string h = s.Choice("hessian", {"limited_memory", "bfgs", "block_bfgs"});
+      const std::string h = s.Choice("hessian", {"limited_memory", "bfgs", "sr1", "block_bfgs"});
       m.hessian = h == "bfgs"         ? optim::HessianApproximation::kDenseBfgs
+                  : h == "sr1"        ? optim::HessianApproximation::kDenseSr1
                   : h == "block_bfgs" ? optim::HessianApproximation::kBlockBfgs
                                       : optim::HessianApproximation::kLimitedMemory;
     }
@@ -478,6 +480,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.tolerance = m.tolerance;
   so.constraint_tolerance = m.constraint_tolerance;
   so.max_wall_time_in_seconds = m.max_wall_time_s;
+  so.stop_requested = &InterruptFlag();  // Ctrl-C / SIGTERM when the CLI installed its handler
   so.hessian = m.hessian;
   // Stop at the gradients' noise floor: feasible and the objective no longer moving.
   so.ipopt_numeric_options["acceptable_tol"] = 1.0;
@@ -698,6 +701,7 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   const bool warm = a.options.count("guess") > 0;
   if (warm) previous = ReadManeuverSolution(a.options.at("guess"));
   const bool verbose = a.options.count("verbose") && a.options.at("verbose") != "0";
+  InstallInterruptHandler();
   const ManeuverResult r = SolveManeuver(vehicle, m, warm ? &previous : nullptr, verbose ? &out : nullptr);
   out << "optimize " << m.name << " at " << m.trim.speed_mps / kKnot << " kt: " << r.solve.brief_report() << '\n'
       << "H0 = " << r.initial_height_m << " m, Tf = " << r.solve.final_time << " s, worst bound violation in the time "

@@ -77,6 +77,47 @@ TEST(DampedBfgs, WarmStartKeepsTheGivenMatrix) {
   EXPECT_THROW(DampedBfgs(scale, bad), std::invalid_argument);
 }
 
+// SR1 on an indefinite quadratic (eigenvalues of both signs, as a Lagrangian's away from a
+// minimum): any n linearly independent steps, not conjugate ones, reproduce the Hessian exactly
+// (Nocedal & Wright theorem 6.1), each pair satisfies B+ s = y, and the matrix is not forced
+// positive definite; a pair with r's = 0 is skipped.
+TEST(DenseSr1, RecoversAnIndefiniteQuadraticFromAnyIndependentSteps) {
+  Eigen::MatrixXd At(3, 3);
+  At << 2.0, 0.7, 0.1, 0.7, -1.5, 0.4, 0.1, 0.4, 0.8;
+  const Eigen::VectorXd scale = (Eigen::VectorXd(3) << 1.0, 10.0, 0.1).finished();
+  const Eigen::MatrixXd A = scale.asDiagonal() * At * scale.asDiagonal();
+  ASSERT_LT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().minCoeff(), 0.0);
+  DenseSr1 b(scale);
+  Eigen::MatrixXd S(3, 3);  // independent, not A-conjugate
+  S << 1.0, 0.3, -0.2, 0.05, 0.1, 0.08, 0.0, 2.0, 5.0;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXd s = S.col(i), y = A * s;
+    ASSERT_TRUE(b.Update(s, y)) << i;
+    const Eigen::MatrixXd H = b.Hessian();
+    for (int j = 0; j <= i; ++j)  // hereditary: every earlier pair still holds
+      EXPECT_LT((H * S.col(j) - A * S.col(j)).norm(), 1e-10 * (A * S.col(j)).norm()) << i << " " << j;
+    EXPECT_LT((H - H.transpose()).norm(), 1e-12 * H.norm());
+  }
+  EXPECT_LT((b.Hessian() - A).norm(), 1e-10 * A.norm());
+  EXPECT_EQ(b.updates(), 3);
+  // r = y - B s orthogonal to s (B = I, s = e0, y = e0 + e1): r's = 0, the pair is skipped.
+  DenseSr1 k(Eigen::VectorXd::Ones(2), Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_FALSE(k.Update(Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)));
+  EXPECT_EQ(k.skipped_updates(), 1);
+  EXPECT_EQ(k.Hessian(), Eigen::MatrixXd::Identity(2, 2));
+  // A damped BFGS given the same steps stays positive definite and so cannot be A.
+  DampedBfgs d(scale);
+  for (int i = 0; i < 3; ++i) d.Update(S.col(i), A * S.col(i));
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(d.Hessian()).eigenvalues().minCoeff(), 0.0);
+  // A warm start may be indefinite; a mis-sized or non-finite one is rejected.
+  DenseSr1 w(scale, A);
+  EXPECT_LT((w.Hessian() - A).norm(), 1e-12 * A.norm());
+  EXPECT_THROW(DenseSr1(scale, Eigen::MatrixXd::Identity(2, 2)), std::invalid_argument);
+  Eigen::MatrixXd bad = A;
+  bad(0, 1) = std::nan("");
+  EXPECT_THROW(DenseSr1(scale, bad), std::invalid_argument);
+}
+
 // Block-wise BFGS on a partially separable quadratic f = f_1(z0, z1) + f_2(z1, z2) (the blocks
 // overlap in z1, as arcs overlap in T_f): each block takes its own pair per step; with the exact
 // element gradient changes y_b = A_b s_b every block satisfies its secant equation, the assembled
@@ -115,7 +156,7 @@ TEST(BlockBfgs, PartiallySeparableQuadraticIsRecoveredFromFewerSteps) {
 }
 
 // The validation problems of test_validation.cpp solved with the dense BFGS Hessian reach the
-// same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method; so does the block-wise
+// same known optima (Bryson & Ho sec. 3.11; the cycloid), by every method, and so does the dense SR1; so does the block-wise
 // BFGS (one block per arc) by DMS and DSMS. It is refused for DSS, where every coupling between
 // arcs runs through the carried states and would be outside the blocks.
 TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {
@@ -135,6 +176,14 @@ TEST(DampedBfgs, SolvesTheValidationProblemsByEveryMethod) {
     const SolveResult q = solve(br.ocp, *br.flow, o);
     ASSERT_TRUE(q.success()) << q.brief_report();
     EXPECT_NEAR(q.objective, br_reference, 1e-3 * br_reference) << to_string(m);
+    o.hessian = HessianApproximation::kDenseSr1;
+    const SolveResult bd_sr1 = solve(bd.ocp, *bd.flow, o), br_sr1 = solve(br.ocp, *br.flow, o);
+    ASSERT_TRUE(bd_sr1.success()) << bd_sr1.brief_report();
+    EXPECT_NEAR(bd_sr1.objective, bd_reference, 1e-3 * bd_reference) << to_string(m);
+    ASSERT_TRUE(br_sr1.success()) << br_sr1.brief_report();
+    EXPECT_NEAR(br_sr1.objective, br_reference, 1e-3 * br_reference) << to_string(m);
+    std::printf("[dense sr1] %s: bryson-denham %d iterations, brachistochrone %d\n", to_string(m), bd_sr1.iterations,
+                br_sr1.iterations);
     o.hessian = HessianApproximation::kBlockBfgs;
     if (m == ShootingMethod::kSingle) {  // every coupling runs through the carried states
       EXPECT_THROW(solve(br.ocp, *br.flow, o), std::invalid_argument);

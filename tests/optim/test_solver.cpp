@@ -1,6 +1,7 @@
 // Solver behaviour: statuses instead of exceptions, warm start, pass-through options, results.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -225,6 +226,27 @@ TEST(Solver, InfeasibleAndTimeLimitStatuses) {
   o.max_wall_time_in_seconds = 1e-9;
   r = solve(q.ocp, *q.flow, o);
   EXPECT_EQ(r.status, SolveStatus::kTimeLimit) << to_string(r.status) << ": " << r.message;
+}
+
+// A stop request (the CLI's Ctrl-C / SIGTERM flag) ends the solve at the next iteration with the
+// status "interrupted" and its point, which warm-starts a solve to the same optimum as a cold one.
+TEST(Solver, StopRequestEndsWithTheLastIterate) {
+  auto p = examples::brachistochrone(4, 4, 25);
+  std::atomic<bool> stop{true};
+  SolverOptions o;
+  o.stop_requested = &stop;
+  const SolveResult r = solve(p.ocp, *p.flow, o);
+  EXPECT_EQ(r.status, SolveStatus::kInterrupted) << to_string(r.status) << ": " << r.message;
+  EXPECT_STREQ(to_string(r.status), "interrupted");
+  EXPECT_EQ(r.iterations, 0);
+  ASSERT_EQ(r.constraint_multipliers.size(), r.num_constraints);
+  ASSERT_GT(r.trajectory.time.size(), 0);
+  stop = false;
+  SolverOptions w = o;
+  carry_warm_start(r, p.ocp, *p.flow, &w);
+  const SolveResult cont = solve(p.ocp, *p.flow, w, guess_from(r));
+  ASSERT_TRUE(cont.success()) << cont.brief_report();
+  EXPECT_NEAR(cont.objective, examples::brachistochrone_reference_time(2.0, 2.0, 9.81), 1e-3 * cont.objective);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include "proprotor/multibody/propulsion.h"
 #include "proprotor/scenarios/hv.h"
+#include "proprotor/scenarios/interrupt.h"
 #include "proprotor/scenarios/maneuver.h"
 #include "proprotor/scenarios/units.h"
 #include "proprotor/scenarios/vehicle_loader.h"
@@ -99,7 +100,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
   }
   // The ERICA-like comparison cases: the XV-15 problems on the approximate vehicle, its live
   // engine at the 30-s OEI (contingency) rating (file comment).
-  for (const std::string base : {"rto_lower", "rto_upper"}) {
+  for (const std::string base : {"rto_lower", "rto_upper", "cto"}) {
     SCOPED_TRACE(base);
     const Maneuver e = LoadManeuver(ManeuverPath("erica_" + base));
     const Maneuver x = LoadManeuver(ManeuverPath(base));
@@ -147,6 +148,8 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   EXPECT_EQ(LoadManeuver(dir + "ok.yaml").hessian, optim::HessianApproximation::kLimitedMemory);
   std::ofstream(dir + "block.yaml") << base + controls + "solver: {hessian: block_bfgs}\n";
   EXPECT_EQ(LoadManeuver(dir + "block.yaml").hessian, optim::HessianApproximation::kBlockBfgs);
+  std::ofstream(dir + "sr1.yaml") << base + controls + "solver: {hessian: sr1}\n";
+  EXPECT_EQ(LoadManeuver(dir + "sr1.yaml").hessian, optim::HessianApproximation::kDenseSr1);
   expect_error("hessian.yaml", base + controls + "solver: {hessian: exact}\n", "hessian");
   // The cold guess's pilot law: degrees at the interface, the initial rotor speed by default.
   std::ofstream(dir + "law.yaml") << base + controls +
@@ -460,6 +463,18 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   EXPECT_NE(second.find("reduced_rto_10kt continues from its iteration_limit point"), std::string::npos) << second;
   r = rows();
   ASSERT_EQ(r.size(), 5u) << second;  // the reruns appended, the first rows kept
+  // Ctrl-C / SIGTERM (InterruptFlag): a sweep starts no new point, and `optimize` stops its solve
+  // at the next iteration and still writes its outputs, with the status "interrupted".
+  InterruptFlag() = true;
+  const std::string third = run();
+  EXPECT_NE(third.find("hv: interrupted; reduced_rto starts no new point"), std::string::npos) << third;
+  EXPECT_EQ(rows().size(), 5u) << third;
+  std::ostringstream out;
+  EXPECT_EQ(RunOptimizeCommand({dir + "reduced_rto.yaml", "--out", dir + "opt", "--plots", "0"}, out), 1);
+  InterruptFlag() = false;
+  std::ifstream summary(dir + "opt/summary.json");
+  EXPECT_EQ(nlohmann::json::parse(summary).at("status"), "interrupted");
+  EXPECT_TRUE(std::filesystem::exists(dir + "opt/solution.json"));
 }
 
 }  // namespace

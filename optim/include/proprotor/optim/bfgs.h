@@ -1,7 +1,8 @@
 #pragma once
-/// @file Dense damped BFGS approximation of a Lagrangian Hessian, kept in scaled variables.
+/// @file Dense quasi-Newton approximations of a Lagrangian Hessian, kept in scaled variables:
+/// damped BFGS and SR1.
 ///
-/// Used by solve() when SolverOptions::hessian is kDenseBfgs: the matrix is handed to Ipopt as
+/// Used by solve() when SolverOptions::hessian is kDenseBfgs or kDenseSr1: the matrix is handed to Ipopt as
 /// its "exact" Hessian. Unlike Ipopt's limited-memory BFGS, which rebuilds its matrix every
 /// iteration from the last few (s, y) pairs on top of a fresh multiple of the identity, this one
 /// accumulates every pair (Nocedal & Wright, "Numerical Optimization", 2nd ed., sec. 6.1), and
@@ -13,7 +14,18 @@
 
 namespace proprotor::optim {
 
-class DampedBfgs {
+/// A dense Hessian approximation updated from (step, gradient change) pairs.
+class DenseQuasiNewton {
+ public:
+  virtual ~DenseQuasiNewton() = default;
+  /// Records the step s = z_new - z_old and the change y of the Lagrangian gradient between the
+  /// two points (same multipliers), both unscaled. @return false if the pair was ignored.
+  virtual bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) = 0;
+  /// The approximation of the unscaled Hessian.
+  virtual Eigen::MatrixXd Hessian() const = 0;
+};
+
+class DampedBfgs : public DenseQuasiNewton {
  public:
   /// @param scale d > 0 per variable: the matrix is kept for the scaled variables d .* z
   ///        (Ipopt's user scaling), where its identity start is meaningful.
@@ -29,10 +41,10 @@ class DampedBfgs {
   /// two points (same multipliers), both unscaled. The first accepted pair first rescales the
   /// identity start by y'y / s'y (N&W eq. 6.20) when s'y > 0. Steps with s = 0 are ignored.
   /// @return false if the pair was ignored.
-  bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y);
+  bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) override;
 
   /// The approximation of the unscaled Hessian, D B D with D = diag(scale).
-  Eigen::MatrixXd Hessian() const;
+  Eigen::MatrixXd Hessian() const override;
 
   /// Number of pairs taken, and how many of them were damped.
   int updates() const { return updates_; }
@@ -44,6 +56,37 @@ class DampedBfgs {
   int updates_ = 0;
   int damped_ = 0;
   bool warm_ = false;  // started from a given matrix: no identity rescaling
+};
+
+/// Dense symmetric rank-one (SR1) update, B+ = B + r r' / (r's) with r = y - B s (Nocedal &
+/// Wright sec. 6.2), skipped when |r's| < 1e-8 |s| |r| (N&W eq. 6.26). Unlike BFGS it does not
+/// keep B positive definite, so it can follow the indefinite Lagrangian Hessian of a nonconvex
+/// problem, and it corrects curvature that is too large as readily as curvature that is too small
+/// (a damped BFGS lowers an overestimate only slowly: N&W sec. 6.1 "self-correcting properties");
+/// Ipopt's inertia correction deals with the indefinite matrix. On a quadratic, n linearly
+/// independent steps reproduce the Hessian whatever the steps (N&W theorem 6.1).
+class DenseSr1 : public DenseQuasiNewton {
+ public:
+  /// @param scale d > 0 per variable, as DampedBfgs; the start is the identity in the scaled
+  ///        variables, rescaled by y'y / s'y at the first pair when s'y > 0.
+  explicit DenseSr1(Eigen::VectorXd scale);
+  /// Starts from a previous approximation (unscaled, symmetric, finite; need not be definite).
+  /// @throws std::invalid_argument if it is mis-sized or not finite.
+  DenseSr1(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian);
+
+  bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) override;
+  Eigen::MatrixXd Hessian() const override;
+
+  /// Number of pairs taken, and how many were skipped for a small denominator.
+  int updates() const { return updates_; }
+  int skipped_updates() const { return skipped_; }
+
+ private:
+  Eigen::VectorXd d_;
+  Eigen::MatrixXd b_;  // scaled-variable matrix
+  int updates_ = 0;
+  int skipped_ = 0;
+  bool warm_ = false;
 };
 
 /// Block-wise damped BFGS: the Hessian approximated as a sum of dense blocks on (possibly

@@ -2,6 +2,7 @@
 /// @file Solve an OptimalControlProblem by DSS, DMS or DSMS with Ipopt (interior point,
 /// quasi-Newton Hessian: Ipopt's limited-memory BFGS, a dense or a block-wise damped BFGS). Ipopt stays
 /// behind this header.
+#include <atomic>
 #include <limits>
 #include <map>
 #include <string>
@@ -19,6 +20,7 @@ namespace proprotor::optim {
 enum class HessianApproximation {
   kLimitedMemory,  ///< Ipopt's L-BFGS (limited_memory_max_history pairs)
   kDenseBfgs,      ///< DampedBfgs over all variables, every pair kept (bfgs.h)
+  kDenseSr1,       ///< DenseSr1 over all variables, every pair kept (bfgs.h); may be indefinite
   /// BlockBfgs with one block per arc (ShootingTranscription::arc_variables): one pair per arc
   /// per iteration; cross-arc curvature through carried states is left out (DMS: exact block
   /// structure; DSMS: approximate; DSS: refused). No warm-start matrix.
@@ -33,6 +35,9 @@ struct SolverOptions {
   double tolerance = 1e-8;               ///< Ipopt tol (scaled NLP)
   double constraint_tolerance = 1e-8;    ///< Ipopt constr_viol_tol (unscaled, max-norm)
   double max_wall_time_in_seconds = 0.0; ///< stop after this time; 0 = no limit
+  /// Checked once per iteration: when it reads true the solve stops (status kInterrupted) and
+  /// returns its last iterate as after a time limit. Null = never (e.g. a signal handler's flag).
+  const std::atomic<bool>* stop_requested = nullptr;
   int print_level = 0;                   ///< Ipopt print_level (0 silent .. 12)
   bool user_scaling = true;              ///< scale by the typical magnitudes (Ipopt user-scaling)
   HessianApproximation hessian = HessianApproximation::kLimitedMemory;
@@ -51,7 +56,7 @@ struct SolverOptions {
   /// solution.json): start near the central path of a small barrier parameter instead of Ipopt's
   /// cold 0.1 (mu_init 1e-4, bound multipliers mu_init / slack, bound pushes of 1e-4).
   bool primal_warm_start = false;
-  /// Start of the dense BFGS (kDenseBfgs) instead of the identity: SolveResult::hessian of a
+  /// Start of the dense BFGS or SR1 (kDenseBfgs, kDenseSr1) instead of the identity: SolveResult::hessian of a
   /// previous solve of the same NLP (n x n, unscaled); empty = identity start.
   Eigen::MatrixXd warm_start_hessian;
 
@@ -66,6 +71,7 @@ enum class SolveStatus {
   kInfeasible,         ///< locally infeasible (Infeasible_Problem_Detected, restoration failure)
   kIterationLimit,     ///< max_iterations reached
   kTimeLimit,          ///< max_wall_time_in_seconds reached
+  kInterrupted,        ///< SolverOptions::stop_requested was set
   kIntegratorFailure,  ///< a flow-map failure stopped the solve
   kSolverFailure,      ///< any other Ipopt failure (message says which)
 };
@@ -122,7 +128,7 @@ struct SolveResult {
   /// the multipliers' size), and the variable.
   double dual_infeasibility = std::numeric_limits<double>::quiet_NaN();
   std::string worst_dual_variable;
-  /// kDenseBfgs: the BFGS approximation of the Lagrangian Hessian at the end (n x n, unscaled),
+  /// kDenseBfgs, kDenseSr1: the approximation of the Lagrangian Hessian at the end (n x n, unscaled),
   /// for SolverOptions::warm_start_hessian; empty otherwise.
   Eigen::MatrixXd hessian;
   /// ShootingTranscription::variable_name / constraint_name of each NLP variable and constraint

@@ -1,0 +1,83 @@
+# *** APPROXIMATE VEHICLE *** Continued take-off (fly-away, paper section 5.2, eq. 23) of the
+# ERICA-LIKE tiltrotor (../vehicles/erica.yaml: ERICA's published mass, rotor diameter and blade
+# count, everything else scaled from the XV-15 and the AW609; not the paper's FLIGHTLAB ERICA), for
+# the comparison with the paper's 66.16 m (docs/maneuvers.md). Problem as cto.yaml, including its
+# reading of "U(t) = const" (a terminal forward speed of at least 40 kt) and the 35-ft floor.
+name: erica_cto
+description: ERICA-like (approximate), one engine inoperative continued take-off (minimize H(0))
+vehicle: ../vehicles/erica.yaml
+# kappa_i = 1.10 for FM ~0.8 at this model's C_T 0.0176 (erica.yaml header, docs/rotor_aero.md).
+induced_power_factor: 1.10
+trim:
+  speed_kt: 0
+  nacelle_deg: 90
+  reference_height_ft: 500
+engine_failure:
+  engine: right
+  time_s: 0
+  law: physical
+  # The 30-s one-engine-inoperative rating (erica.yaml: AW609's 2,500 shp scaled, 3,595 shp), the
+  # rating such engines carry for this case; momentum theory puts hover at 10,000 kg at 4,088 shp
+  # for both engines (erica.yaml), so the live engine is 12 % short. No
+  # interconnect limit is published for ERICA (the XV-15 files use the takeoff rating because of
+  # its 825-shp shaft).
+  live_engine_rating: contingency
+initial_height:
+  objective: minimize
+  guess_m: 60
+  lower_m: 3.5
+  upper_m: 300
+final_time:
+  guess_s: 15
+  lower_s: 4
+  upper_s: 40
+# Guess: the stabilized pilot law of cto.yaml (rotor speed held, nose down 10 deg).
+guess:
+  pilot: stabilized
+  pitch_change_deg: -10
+controls:
+  collective:   {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}
+  longitudinal: {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}
+  lateral:      {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}
+  pedal:        {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}
+terminal:                   # paper: p = q = r = 0, -10 <= VZ <= -0.5 m/s, -10 <= theta <= 10 deg, NR = 100 %
+  p_degps: {value: 0}
+  q_degps: {value: 0}
+  r_degps: {value: 0}
+  VZ_mps: {lower: -10, upper: -0.5}
+  theta_deg: {lower: -10, upper: 10}
+  NR_pct: {value: 98}       # the governed helicopter-mode speed (erica.yaml: 606.49 rpm = 98 %)
+  U_mps: {lower: 20.6}      # "U = const": a steady fly-away at 40 kt or more (see above)
+path:
+  # Rotor speed: the XV-15's limits in % (104 % overspeed, our 85 % floor), no ERICA limits being
+  # published; H >= 35 ft = 10.67 m along the whole maneuver (eq. 22).
+  NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}
+  H_m: {lower: 10.668, samples_per_arc: 4}
+  # Pitch attitude within +-10 deg along the whole maneuver (our values): the paper's RTO upper
+  # branch "reaches its lower bound" in mid-maneuver and its figures draw attitude bounds, but it
+  # gives no values; +-10 deg is its CTO terminal window. Without it the helicopter mode noses
+  # down to -13.7 deg (RTO upper) and -13.0 deg (CTO) and tilting the nacelles adds nothing
+  # (docs/maneuvers.md, comparison table).
+  theta_deg: {lower: -10, upper: 10, samples_per_arc: 4}
+discretization:
+  arcs: 10
+  knots_per_arc: 3
+  method: dsms
+solver:
+  max_iterations: 200
+  tolerance: 1.0e-5
+  # 1e-2 in each quantity's unit: above the model's own blade-passage ripple, which the terminal
+  # and gluing rows see and whose phase turns with T_f (trimmed hover: q 5.7e-3 deg/s, rotor speed
+  # 1.9e-3 rad/s peak to peak); with 1e-3 the cold hover RTO lower had not stopped at 53 iterations (1e-2: 46).
+  # Dense BFGS: Ipopt's 6-pair L-BFGS never settled (docs/maneuvers.md, "What limited").
+  constraint_tolerance: 1.0e-2
+  hessian: bfgs
+  max_wall_time_s: 3600
+integrator:
+  # Fixed-step RK4, 2 ms (7 deg of azimuth at 606 rpm) instead of CVODE: the arc map is then
+  # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
+  # 1-10 % noise in them). Error 3e-6 relative over a 1-s arc against CVODE at 1e-11; stable to
+  # 4 ms with the M = 1 blades (M = 5 blades need <= 1 ms or CVODE). docs/maneuvers.md "Derivatives".
+  fixed_step_s: 0.002
+  fd_relative_step: 1.0e-6        # controls, T_f, H(0): step / typical value
+  fd_state_relative_step: 1.0e-6  # arc start states
