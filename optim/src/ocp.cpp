@@ -87,6 +87,7 @@ void validate_problem(const OptimalControlProblem& p) {
     if (!(std::isfinite(c.perturbation) && c.perturbation >= 0.0))
       fail(item + " perturbation must be finite and >= 0, got " + num(c.perturbation));
     if (!std::isfinite(c.guess)) fail(item + " guess must be finite, got " + num(c.guess));
+    if (!(c.rate_limit > 0)) fail(item + " rate_limit must be > 0 (control units/s; infinity = none), got " + num(c.rate_limit));
     if (c.guess < c.lower || c.guess > c.upper)
       fail(item + " guess " + num(c.guess) + " outside its bounds [" + num(c.lower) + ", " +
            num(c.upper) + "]");

@@ -183,12 +183,13 @@ struct ShootingTranscription::Impl {
     return arc_item(k, find_sample(k, t), q.kind == QuantityKind::kOutput, q.index);
   }
 
-  Eigen::VectorXd control_weights(int k, double t) const {
-    // Basis of the spline in tau on arc k (independent of T_f).
+  /// Basis of the spline in tau on arc k (independent of T_f): u = U w, du/dtau = U w_tau.
+  Eigen::VectorXd control_weights(int k, double t, Eigen::VectorXd* w_tau = nullptr) const {
     Eigen::MatrixXd dummy = Eigen::MatrixXd::Zero(1, nk);
     ArcControl c(arcs[k].tau0, arcs[k].tau1, dummy);
     Eigen::VectorXd w(nk), wd(nk);
     c.basis(t, w, wd);
+    if (w_tau) *w_tau = wd;
     return w;
   }
 
@@ -379,6 +380,43 @@ void ShootingTranscription::Impl::build() {
         r.typical = pc.typical > 0 ? pc.typical : typ;
         r.name = "path(" + pc.quantity + ")@arc" + std::to_string(k) + ".s" + std::to_string(j);
         rows.push_back(std::move(r));
+      }
+    }
+  }
+  // Control rate limits: du/dt = (du/dtau) / T_f, so |U w'(tau)| <= r T_f is two linear rows,
+  // U w' - r T_f <= 0 and U w' + r T_f >= 0 (one row with constant bounds when T_f is fixed).
+  // Sampled at the knots and knot-interval midpoints of every arc, its own ends included: the
+  // spline is C0 across arcs, so the rate on either side of a shared knot differs.
+  for (int c = 0; c < nu; ++c) {
+    const double r_lim = problem.controls[c].rate_limit;
+    if (!std::isfinite(r_lim)) continue;
+    for (int k = 0; k < N; ++k) {
+      const auto ts = path_taus(arcs[k].tau0, arcs[k].tau1, 2 * (nk - 1), true);
+      for (size_t j = 0; j < ts.size(); ++j) {
+        Eigen::VectorXd wd;
+        control_weights(k, ts[j], &wd);
+        const std::string name =
+            "rate(" + problem.controls[c].name + ")@arc" + std::to_string(k) + ".s" + std::to_string(j);
+        for (int side : {-1, 1}) {
+          if (idx_time < 0 && side > 0) break;
+          Row r;
+          r.control_arc = k;
+          r.control_comp = c;
+          r.control_coef = 1.0;
+          r.control_w = wd;
+          r.typical = r_lim * time_typical();
+          if (idx_time >= 0) {
+            r.var = idx_time;
+            r.var_coef = side * r_lim;  // -r T_f for the upper row, +r T_f for the lower one
+            (side < 0 ? r.upper : r.lower) = 0.0;
+            r.name = name + (side < 0 ? ".upper" : ".lower");
+          } else {
+            r.lower = -r_lim * problem.final_time.value;
+            r.upper = r_lim * problem.final_time.value;
+            r.name = name;
+          }
+          rows.push_back(std::move(r));
+        }
       }
     }
   }

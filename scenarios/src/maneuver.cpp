@@ -348,6 +348,11 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       return res;
     }
     cs.typical = c.name == "nacelle" ? 1.0 : 0.5;
+    // The nacelle control is the nacelle angle itself (PilotInputs::nacelle_prescribed, the
+    // paper's DNAC control), so the conversion actuator's rate limit (the vehicle's
+    // conversion_rate_degps, 7.5 deg/s on the XV-15) is a constraint on the control: without it
+    // the DNAC optimum swung the nacelles by 5-7 deg within each 1-s arc at up to 24 deg/s.
+    if (c.name == "nacelle") cs.rate_limit = vehicle.nacelle.actuator_rate_limit_radps;
     p.controls.push_back(cs);
     // The controls are continuous through the failure: at t = 0 they are the trim's. Without this
     // row the first knot is free and the optimum steps the collective at the failure instant

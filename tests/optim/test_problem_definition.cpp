@@ -43,6 +43,7 @@ TEST(ProblemDefinition, RejectsInconsistencies) {
   expect_rejected([](auto& o) { o.states[1].initial_value = NAN; }, "'v' initial_value must be finite");
   expect_rejected([](auto& o) { o.states[0].typical = 0; }, "'x' typical must be finite and > 0");
   expect_rejected([](auto& o) { o.controls[0].guess = 100; }, "guess 100 outside its bounds");
+  expect_rejected([](auto& o) { o.controls[0].rate_limit = 0; }, "rate_limit must be > 0");
   expect_rejected([](auto& o) { o.path_constraints[0].quantity = "altitude"; },
                   "path constraint 0 names unknown quantity 'altitude'");
   expect_rejected([](auto& o) { o.boundary_constraints[1].quantity = "vz"; },

@@ -129,3 +129,48 @@ TEST(Validation, FreeInitialStateNaturalBoundaryCondition) {
 
 }  // namespace
 }  // namespace proprotor::optim
+
+namespace proprotor::optim {
+namespace {
+
+// Control rate limit (ControlSpec::rate_limit): x'' = u from rest, u(0) = 0, |du/dt| <= 1,
+// |u| <= 10. (a) Minimum time to v(T_f) = 1: since u(t) <= t, v(T) <= T^2/2, so T* = sqrt(2),
+// reached by the ramp u = t (derived here; the spline represents it exactly). (b) T_f = 1 fixed,
+// maximize v(1): v(1) <= 1/2, again by u = t. (a) has rows linear in the knots and T_f, (b) rows
+// with constant bounds.
+TEST(Validation, ControlRateLimitGivesTheRamp) {
+  for (ShootingMethod m : kMethods) {
+    for (bool free_time : {true, false}) {
+      auto p = examples::double_integrator_min_time(1.0, 4, 3, 4, 10);
+      OptimalControlProblem& o = p.ocp;
+      o.controls[0].lower = -10.0;
+      o.controls[0].upper = 10.0;
+      o.controls[0].rate_limit = 1.0;
+      o.path_constraints.clear();
+      o.boundary_constraints = {{"u", BoundaryPoint::kInitial, 0.0, 0.0}};
+      if (free_time) {
+        o.final_time = FinalTimeSpec{true, 2.0, 0.1, 10.0, 1.0};
+        o.boundary_constraints.push_back({"v", BoundaryPoint::kFinal, 1.0, 1.0});
+      } else {
+        o.final_time = FinalTimeSpec{false, 1.0};
+        o.final_time_weight = 0.0;
+        o.mayer_terms = {{"v", BoundaryPoint::kFinal, -1.0}};
+        o.objective_typical = 1.0;
+      }
+      SolveResult r = solve(p.ocp, *p.flow, quiet(m));
+      std::printf("[rate limit, %s T_f] %s\n", free_time ? "free" : "fixed", r.brief_report().c_str());
+      ASSERT_TRUE(r.success()) << r.message;
+      if (free_time)
+        EXPECT_NEAR(r.final_time, std::sqrt(2.0), 1e-5) << to_string(m);
+      else
+        EXPECT_NEAR(r.objective, -0.5, 1e-5) << to_string(m);
+      // The control is the ramp, so its rate is at the limit everywhere.
+      const auto& tr = r.trajectory;
+      for (Eigen::Index i = 0; i < tr.time.size(); ++i)
+        EXPECT_NEAR(tr.controls(0, i), tr.time(i), 1e-4) << to_string(m) << " t = " << tr.time(i);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace proprotor::optim

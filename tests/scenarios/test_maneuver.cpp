@@ -394,6 +394,17 @@ TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
     };
     for (const ManeuverBound& b : m.terminal) check(b, false);
     for (const ManeuverBound& b : m.path) check(b, true);
+    // The nacelle control within the vehicle's conversion rate: the slope between samples is a
+    // mean of the rate, so it cannot exceed the largest rate (the rows sample the spline at its
+    // knots and midpoints; 1 % for the spline between them).
+    if (std::any_of(m.controls.begin(), m.controls.end(), [](const ManeuverControl& c) { return c.name == "nacelle"; })) {
+      const double limit_degps = LoadVehicle(m.vehicle_file).nacelle.actuator_rate_limit_radps / kDeg;
+      const std::vector<double>& t = csv.at("time_s");
+      const std::vector<double>& nu = csv.at("nacelle_deg");
+      for (size_t i = 0; i + 1 < t.size(); ++i)
+        if (t[i + 1] > t[i])
+          EXPECT_LE(std::abs(nu[i + 1] - nu[i]) / (t[i + 1] - t[i]), 1.01 * limit_degps) << "nacelle rate at t = " << t[i] << " s";
+    }
     H0[name] = summary.at("H0_m").get<double>();
     // Optimality the CSV can show: with H(0) minimized and no terminal height (the CTO), moving
     // the whole flight down is feasible until its lowest point reaches the path bound on H (ground

@@ -43,6 +43,11 @@ struct ControlSpec {
   double guess = 0.0;         ///< constant initial guess (control units)
   double typical = 1.0;       ///< typical magnitude (> 0): scaling and FD step size
   double perturbation = 0.0;  ///< absolute FD step (control units); 0 = relative to typical
+  /// Bound on |du/dt| (control units / s), e.g. an actuator's rate limit; infinity = none. Imposed
+  /// on each arc's spline at its knots and knot-interval midpoints, from both sides of an arc
+  /// boundary (the spline is only C0 there), as the rows |du/dtau| <= rate_limit T_f, linear in
+  /// the knots and T_f.
+  double rate_limit = kInfinity;
 };
 
 /// Final time T_f (s).
