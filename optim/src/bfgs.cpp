@@ -7,35 +7,53 @@
 
 namespace proprotor::optim {
 
-DampedBfgs::DampedBfgs(Eigen::VectorXd scale) : d_(std::move(scale)) {
+DenseQuasiNewton::DenseQuasiNewton(Eigen::VectorXd scale, const char* who) : d_(std::move(scale)) {
   if (!(d_.size() > 0 && d_.allFinite() && d_.minCoeff() > 0))
-    throw std::invalid_argument("DampedBfgs: scale must be non-empty, finite and > 0");
+    throw std::invalid_argument(std::string(who) + ": scale must be non-empty, finite and > 0");
   b_ = Eigen::MatrixXd::Identity(d_.size(), d_.size());
 }
 
-DampedBfgs::DampedBfgs(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian) : DampedBfgs(std::move(scale)) {
+DenseQuasiNewton::DenseQuasiNewton(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian, const char* who)
+    : DenseQuasiNewton(std::move(scale), who) {
   if (hessian.rows() != d_.size() || hessian.cols() != d_.size() || !hessian.allFinite())
-    throw std::invalid_argument("DampedBfgs: the start Hessian must be finite and " + std::to_string(d_.size()) +
-                                " x " + std::to_string(d_.size()));
+    throw std::invalid_argument(std::string(who) + ": the start Hessian must be finite and " +
+                                std::to_string(d_.size()) + " x " + std::to_string(d_.size()));
   const Eigen::VectorXd inv = d_.cwiseInverse();
   b_ = inv.asDiagonal() * hessian * inv.asDiagonal();
   b_ = 0.5 * (b_ + b_.transpose());
+  started_ = true;
+}
+
+bool DenseQuasiNewton::ScaledPair(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& y_unscaled,
+                                  Eigen::VectorXd* s, Eigen::VectorXd* y, const char* who) {
+  if (s_unscaled.size() != d_.size() || y_unscaled.size() != d_.size())
+    throw std::invalid_argument(std::string(who) + "::Update: s and y must have the size of the scale vector");
+  if (!s_unscaled.allFinite() || !y_unscaled.allFinite()) return false;
+  // Scaled variables z~ = d .* z: s~ = d .* s, and the gradient transforms as y~ = y ./ d.
+  *s = d_.cwiseProduct(s_unscaled);
+  *y = y_unscaled.cwiseQuotient(d_);
+  if (!(s->squaredNorm() > 0)) return false;
+  if (!started_) {
+    started_ = true;
+    if (const double sy = s->dot(*y); sy > 0) b_ *= y->squaredNorm() / sy;
+  }
+  return true;
+}
+
+Eigen::MatrixXd DenseQuasiNewton::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
+
+DampedBfgs::DampedBfgs(Eigen::VectorXd scale) : DenseQuasiNewton(std::move(scale), "DampedBfgs") {}
+
+DampedBfgs::DampedBfgs(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian)
+    : DenseQuasiNewton(std::move(scale), hessian, "DampedBfgs") {
   if (Eigen::LLT<Eigen::MatrixXd>(b_).info() != Eigen::Success)
     throw std::invalid_argument("DampedBfgs: the start Hessian is not positive definite");
-  warm_ = true;
 }
 
 bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& y_unscaled) {
-  if (s_unscaled.size() != d_.size() || y_unscaled.size() != d_.size())
-    throw std::invalid_argument("DampedBfgs::Update: s and y must have the size of the scale vector");
-  if (!s_unscaled.allFinite() || !y_unscaled.allFinite()) return false;
-  // Scaled variables z~ = d .* z: s~ = d .* s, and the gradient transforms as y~ = y ./ d.
-  const Eigen::VectorXd s = d_.cwiseProduct(s_unscaled);
-  Eigen::VectorXd y = y_unscaled.cwiseQuotient(d_);
-  const double ss = s.squaredNorm();
-  if (!(ss > 0)) return false;
+  Eigen::VectorXd s, y;
+  if (!ScaledPair(s_unscaled, y_unscaled, &s, &y, "DampedBfgs")) return false;
   const double sy = s.dot(y);
-  if (updates_ == 0 && !warm_ && sy > 0) b_ *= y.squaredNorm() / sy;
   const Eigen::VectorXd bs = b_ * s;
   const double sbs = s.dot(bs);
   if (!(sbs > 0)) return false;
@@ -53,36 +71,17 @@ bool DampedBfgs::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd
   return true;
 }
 
-Eigen::MatrixXd DampedBfgs::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
+DenseSr1::DenseSr1(Eigen::VectorXd scale) : DenseQuasiNewton(std::move(scale), "DenseSr1") {}
 
-DenseSr1::DenseSr1(Eigen::VectorXd scale) : d_(std::move(scale)) {
-  if (!(d_.size() > 0 && d_.allFinite() && d_.minCoeff() > 0))
-    throw std::invalid_argument("DenseSr1: scale must be non-empty, finite and > 0");
-  b_ = Eigen::MatrixXd::Identity(d_.size(), d_.size());
-}
-
-DenseSr1::DenseSr1(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian) : DenseSr1(std::move(scale)) {
-  if (hessian.rows() != d_.size() || hessian.cols() != d_.size() || !hessian.allFinite())
-    throw std::invalid_argument("DenseSr1: the start Hessian must be finite and " + std::to_string(d_.size()) +
-                                " x " + std::to_string(d_.size()));
-  const Eigen::VectorXd inv = d_.cwiseInverse();
-  b_ = inv.asDiagonal() * hessian * inv.asDiagonal();
-  b_ = 0.5 * (b_ + b_.transpose());
-  warm_ = true;
-}
+DenseSr1::DenseSr1(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian)
+    : DenseQuasiNewton(std::move(scale), hessian, "DenseSr1") {}
 
 bool DenseSr1::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& y_unscaled) {
-  if (s_unscaled.size() != d_.size() || y_unscaled.size() != d_.size())
-    throw std::invalid_argument("DenseSr1::Update: s and y must have the size of the scale vector");
-  if (!s_unscaled.allFinite() || !y_unscaled.allFinite()) return false;
-  const Eigen::VectorXd s = d_.cwiseProduct(s_unscaled);
-  const Eigen::VectorXd y = y_unscaled.cwiseQuotient(d_);
-  if (!(s.squaredNorm() > 0)) return false;
-  const double sy = s.dot(y);
-  if (updates_ == 0 && skipped_ == 0 && !warm_ && sy > 0) b_ *= y.squaredNorm() / sy;
+  Eigen::VectorXd s, y;
+  if (!ScaledPair(s_unscaled, y_unscaled, &s, &y, "DenseSr1")) return false;
   const Eigen::VectorXd r = y - b_ * s;
   const double rs = r.dot(s);
-  if (!(std::abs(rs) >= 1e-8 * s.norm() * r.norm()) || r.norm() == 0) {
+  if (r.norm() == 0 || !(std::abs(rs) >= 1e-8 * s.norm() * r.norm())) {
     ++skipped_;
     return false;
   }
@@ -91,8 +90,6 @@ bool DenseSr1::Update(const Eigen::VectorXd& s_unscaled, const Eigen::VectorXd& 
   ++updates_;
   return true;
 }
-
-Eigen::MatrixXd DenseSr1::Hessian() const { return d_.asDiagonal() * b_ * d_.asDiagonal(); }
 
 namespace {
 Eigen::VectorXd Gather(const Eigen::VectorXd& v, const std::vector<int>& at) {

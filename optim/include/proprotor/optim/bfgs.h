@@ -14,21 +14,41 @@
 
 namespace proprotor::optim {
 
-/// A dense Hessian approximation updated from (step, gradient change) pairs.
+/// A dense Hessian approximation updated from (step, gradient change) pairs, kept as the matrix B
+/// of the scaled variables d .* z (Ipopt's user scaling, where an identity start is meaningful).
 class DenseQuasiNewton {
  public:
   virtual ~DenseQuasiNewton() = default;
   /// Records the step s = z_new - z_old and the change y of the Lagrangian gradient between the
-  /// two points (same multipliers), both unscaled. @return false if the pair was ignored.
+  /// two points (same multipliers), both unscaled. The first pair with s != 0 first rescales an
+  /// identity start by y'y / s'y (N&W eq. 6.20) when s'y > 0. @return false if the pair was ignored.
   virtual bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) = 0;
-  /// The approximation of the unscaled Hessian.
-  virtual Eigen::MatrixXd Hessian() const = 0;
+  /// The approximation of the unscaled Hessian, D B D with D = diag(scale).
+  Eigen::MatrixXd Hessian() const;
+
+ protected:
+  /// Identity start. @throws std::invalid_argument (prefixed by @p who) unless every scale is
+  /// finite and > 0.
+  DenseQuasiNewton(Eigen::VectorXd scale, const char* who);
+  /// Start from an unscaled @p hessian as returned by Hessian() (a warm start: no identity
+  /// rescaling). @throws std::invalid_argument if it is mis-sized or not finite.
+  DenseQuasiNewton(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian, const char* who);
+  /// The pair in the scaled variables, s~ = d .* s and y~ = y ./ d, with the first pair's identity
+  /// rescaling applied to B. @return false for a non-finite pair or s = 0.
+  /// @throws std::invalid_argument if s or y is mis-sized.
+  bool ScaledPair(const Eigen::VectorXd& s, const Eigen::VectorXd& y, Eigen::VectorXd* s_scaled,
+                  Eigen::VectorXd* y_scaled, const char* who);
+
+  Eigen::VectorXd d_;
+  Eigen::MatrixXd b_;  // scaled-variable matrix
+
+ private:
+  bool started_ = false;  // the identity start rescaled (or a warm start given)
 };
 
 class DampedBfgs : public DenseQuasiNewton {
  public:
-  /// @param scale d > 0 per variable: the matrix is kept for the scaled variables d .* z
-  ///        (Ipopt's user scaling), where its identity start is meaningful.
+  /// @param scale d > 0 per variable.
   explicit DampedBfgs(Eigen::VectorXd scale);
 
   /// Starts from a previous approximation instead of the identity (a warm start): @p hessian is
@@ -37,25 +57,16 @@ class DampedBfgs : public DenseQuasiNewton {
   /// @throws std::invalid_argument if it is mis-sized, not finite or not positive definite.
   DampedBfgs(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian);
 
-  /// Records the step s = z_new - z_old and the change y of the Lagrangian gradient between the
-  /// two points (same multipliers), both unscaled. The first accepted pair first rescales the
-  /// identity start by y'y / s'y (N&W eq. 6.20) when s'y > 0. Steps with s = 0 are ignored.
-  /// @return false if the pair was ignored.
+  /// Steps with s = 0 are ignored.
   bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) override;
-
-  /// The approximation of the unscaled Hessian, D B D with D = diag(scale).
-  Eigen::MatrixXd Hessian() const override;
 
   /// Number of pairs taken, and how many of them were damped.
   int updates() const { return updates_; }
   int damped_updates() const { return damped_; }
 
  private:
-  Eigen::VectorXd d_;
-  Eigen::MatrixXd b_;  // scaled-variable matrix
   int updates_ = 0;
   int damped_ = 0;
-  bool warm_ = false;  // started from a given matrix: no identity rescaling
 };
 
 /// Dense symmetric rank-one (SR1) update, B+ = B + r r' / (r's) with r = y - B s (Nocedal &
@@ -67,26 +78,21 @@ class DampedBfgs : public DenseQuasiNewton {
 /// independent steps reproduce the Hessian whatever the steps (N&W theorem 6.1).
 class DenseSr1 : public DenseQuasiNewton {
  public:
-  /// @param scale d > 0 per variable, as DampedBfgs; the start is the identity in the scaled
-  ///        variables, rescaled by y'y / s'y at the first pair when s'y > 0.
+  /// @param scale d > 0 per variable, as DampedBfgs.
   explicit DenseSr1(Eigen::VectorXd scale);
   /// Starts from a previous approximation (unscaled, symmetric, finite; need not be definite).
   /// @throws std::invalid_argument if it is mis-sized or not finite.
   DenseSr1(Eigen::VectorXd scale, const Eigen::MatrixXd& hessian);
 
   bool Update(const Eigen::VectorXd& s, const Eigen::VectorXd& y) override;
-  Eigen::MatrixXd Hessian() const override;
 
   /// Number of pairs taken, and how many were skipped for a small denominator.
   int updates() const { return updates_; }
   int skipped_updates() const { return skipped_; }
 
  private:
-  Eigen::VectorXd d_;
-  Eigen::MatrixXd b_;  // scaled-variable matrix
   int updates_ = 0;
   int skipped_ = 0;
-  bool warm_ = false;
 };
 
 /// Block-wise damped BFGS: the Hessian approximated as a sum of dense blocks on (possibly
