@@ -257,13 +257,15 @@ std::map<std::string, std::vector<double>> ReadCsv(const std::string& path) {
   return cols;
 }
 
-/// The reduced hover RTO below (collective only, 2 arcs, T_f = 3 s), stopped after max_iterations.
-std::string ReducedRtoYaml(int max_iterations) {
+/// The reduced hover RTO below (collective only, 2 arcs, T_f = 3 s unless final_time_s is given),
+/// stopped after max_iterations.
+std::string ReducedRtoYaml(int max_iterations, double final_time_s = 3) {
   std::ostringstream y;
   y << "name: reduced_rto\nvehicle: " << PROPROTOR_SOURCE_DIR << "/scenarios/vehicles/xv15.yaml\n"
     << "induced_power_factor: 1.09\ntrim: {speed_kt: 0}\nengine_failure: {engine: right, time_s: 0}\n"
        "initial_height: {objective: maximize, guess_m: 10, lower_m: 3.5, upper_m: 60}\n"
-       "final_time: {guess_s: 3, lower_s: 3, upper_s: 3}\n"
+    << "final_time: {guess_s: " << final_time_s << ", lower_s: " << final_time_s << ", upper_s: " << final_time_s
+    << "}\n"
        "controls:\n  collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}\n"
        "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
        "  NR_pct: {lower: 50, upper: 110, mean_revolutions: 1}\n"  // inactive; exercises a terminal mean
@@ -493,14 +495,15 @@ namespace proprotor::scenarios {
 namespace {
 
 // `proprotor hv` bookkeeping on a sweep cheap enough for CI: the reduced RTO of ManeuverSolve.*
-// at 0 and 10 kt, stopped after 1 iteration so that each point ends at its iteration limit.
+// at 0 and 10 kt, stopped after 1 iteration so that each point ends at its iteration limit, and
+// flown for 1 s instead of 3 (its arcs are most of the test's cost; feasibility does not matter here).
 // Every point is written the moment it finishes (hv.csv row, summary.json, solution.json), and a
 // rerun continues each unfinished point from its own solution.json instead of starting it again.
 TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   const std::string dir = ::testing::TempDir() + "hv_reduced/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1);
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10]\nparallel_chains: 1\n"
                                     "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
   auto run = [&] {
