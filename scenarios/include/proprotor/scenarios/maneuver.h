@@ -92,7 +92,8 @@ struct Maneuver {
   /// objective changes by less than this (relative; Ipopt acceptable_obj_change_tol).
   double acceptable_objective_change = 1e-3;
   int threads = 0;                     ///< 0 = hardware concurrency
-  /// `solver.hessian`: limited_memory (Ipopt's L-BFGS) or bfgs (dense damped BFGS, optim/bfgs.h).
+  /// `solver.hessian`: limited_memory (Ipopt's L-BFGS), bfgs (dense damped BFGS), sr1 (dense SR1)
+  /// or block_bfgs (one damped BFGS block per arc); optim/bfgs.h.
   optim::HessianApproximation hessian = optim::HessianApproximation::kLimitedMemory;
   bool neglect_carried_sensitivities = false;  ///< see optim::TranscriptionOptions
   double relative_tolerance = 1e-8;    ///< CVODE (tight: the Jacobians are finite differences)
