@@ -207,6 +207,15 @@ class ShootingNlp : public Ipopt::TNLP {
       return k == nele_hess;
     }
     if (!ensure_jacobian(x, n)) return false;
+    try {
+      return quasi_newton_hessian(n, obj_factor, m, lambda, values);
+    } catch (const std::exception& e) {  // Ipopt's callbacks must not throw
+      last_failure_ = std::string("exception in the quasi-Newton Hessian: ") + e.what();
+      return false;
+    }
+  }
+
+  bool quasi_newton_hessian(Index n, Number obj_factor, Index m, const Number* lambda, Number* values) {
     const Eigen::Map<const Eigen::VectorXd> lam(lambda, m);
     const auto& r = tr_->jacobian_rows();
     const auto& c = tr_->jacobian_cols();
@@ -227,6 +236,11 @@ class ShootingNlp : public Ipopt::TNLP {
           bfgs_ = warm ? std::make_unique<DampedBfgs>(scale, options_.warm_start_hessian)
                        : std::make_unique<DampedBfgs>(scale);
       }
+    } else if (obj_factor == 0) {
+      // Ipopt's restoration phase asks for the constraints' curvature alone, with its own
+      // multipliers: not a pair of this Lagrangian. The matrix is handed back unchanged and the
+      // stored point kept, so the first pair after the restoration spans it.
+      return copy_hessian(n, values);
     } else if (jac_z_ != bfgs_z_ && block()) {
       const auto& blocks = block_bfgs_->blocks();
       std::vector<Eigen::VectorXd> y(blocks.size());
@@ -253,6 +267,10 @@ class ShootingNlp : public Ipopt::TNLP {
     bfgs_grad_ = grad_;
     bfgs_grad_arc_ = grad_arc_;
     bfgs_jac_ = jac_;
+    return copy_hessian(n, values);
+  }
+
+  bool copy_hessian(Index n, Number* values) const {
     const Eigen::MatrixXd h = block() ? block_bfgs_->Hessian() : bfgs_->Hessian();
     Index k = 0;
     for (Index i = 0; i < n; ++i)
@@ -458,6 +476,13 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
        options.warm_start_hessian.cols() != nv))
     throw std::invalid_argument("SolverOptions: a warm-start Hessian needs the dense BFGS or SR1 and " + std::to_string(nv) +
                                 " x " + std::to_string(nv) + " (the NLP's variables)");
+  if (options.warm_start_hessian.size() > 0 && options.hessian == HessianApproximation::kDenseBfgs) {
+    try {  // here, not in Ipopt's Hessian callback: e.g. an SR1 matrix handed to the BFGS
+      DampedBfgs(tr.variable_typical().cwiseInverse(), options.warm_start_hessian);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("SolverOptions: warm-start Hessian: ") + e.what());
+    }
+  }
   result.wall_seconds.setup = seconds_since(t_start);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

@@ -123,11 +123,42 @@ TEST(Solver, WarmStartFromPreviousSolution) {
   EXPECT_NE(carry_warm_start(dcold, finer.ocp, *finer.flow, &d).find("grid"), std::string::npos);
   d.warm_start_hessian = Eigen::MatrixXd::Identity(2, 2);  // not the NLP's size
   EXPECT_THROW(solve(p.ocp, *p.flow, d), std::invalid_argument);
+  // An indefinite matrix (e.g. an SR1 result) is rejected before solving, not thrown from inside
+  // Ipopt's Hessian callback where its message would be lost.
+  d.warm_start_hessian = -dcold.hessian;
+  try {
+    solve(p.ocp, *p.flow, d);
+    ADD_FAILURE() << "an indefinite warm-start matrix was accepted for the BFGS";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
+  }
   // Mis-sized multipliers are rejected before solving.
   s.warm_start_constraint_multipliers = cold.constraint_multipliers;
   s.warm_start_lower_bound_multipliers = Eigen::VectorXd::Zero(1);
   s.warm_start_upper_bound_multipliers = Eigen::VectorXd::Zero(1);
   EXPECT_THROW(solve(p.ocp, *p.flow, s), std::invalid_argument);
+}
+
+// Ipopt's restoration phase asks the Hessian callback for the constraints' curvature alone
+// (obj_factor 0, its own multipliers); the dense quasi-Newton matrices take no pair from it and
+// the solve, started in the restoration phase, still ends at the optimum of a cold start.
+TEST(Solver, QuasiNewtonThroughTheRestorationPhase) {
+  auto p = examples::brachistochrone(4, 4, 25);
+  for (HessianApproximation h : {HessianApproximation::kDenseBfgs, HessianApproximation::kDenseSr1}) {
+    SolverOptions o;
+    o.method = ShootingMethod::kMultiple;
+    o.hessian = h;
+    const SolveResult cold = solve(p.ocp, *p.flow, o);
+    ASSERT_TRUE(cold.success()) << cold.message;
+    // Started in the restoration phase and kept there until the infeasibility has fallen 1000-fold
+    // (Ipopt's default 0.9 leaves it after its first step, before a second Hessian is asked for):
+    // 10 restoration iterations, 6 of them after the matrix exists (counted by hand, 2026-12-21).
+    o.ipopt_string_options["start_with_resto"] = "yes";
+    o.ipopt_numeric_options["required_infeasibility_reduction"] = 1e-3;
+    const SolveResult resto = solve(p.ocp, *p.flow, o);
+    ASSERT_TRUE(resto.success()) << resto.message;
+    EXPECT_NEAR(resto.objective, cold.objective, 1e-6);
+  }
 }
 
 TEST(Solver, ResultCarriesTrajectoriesAndCounts) {
