@@ -301,13 +301,12 @@ class ShootingNlp : public Ipopt::TNLP {
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
                          const Number* z_U, Index m, const Number*, const Number* lambda,
-                         Number obj_value, const Ipopt::IpoptData*,
+                         Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     x_final_ = Eigen::Map<const Eigen::VectorXd>(x, n);
     zl_final_ = Eigen::Map<const Eigen::VectorXd>(z_L, n);
     zu_final_ = Eigen::Map<const Eigen::VectorXd>(z_U, n);
     lambda_final_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
-    obj_final_ = obj_value;
     finalized_ = true;
     // Stationarity residual at the returned point, from the Jacobian Ipopt had evaluated there
     // (for the last iterate's output line; a stop at a trial point leaves it empty).
@@ -323,7 +322,6 @@ class ShootingNlp : public Ipopt::TNLP {
   bool last_eval_failed_ = false;
   std::string last_failure_;
   Eigen::VectorXd x_final_, zl_final_, zu_final_, lambda_final_, lagrangian_gradient_;
-  double obj_final_ = 0;
   Eigen::MatrixXd hessian() const { return bfgs_ ? bfgs_->Hessian() : Eigen::MatrixXd(); }
 
  private:

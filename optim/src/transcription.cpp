@@ -111,7 +111,6 @@ struct ArcWork {
   Eigen::VectorXd o;  // nominal outputs: [x_end; items; quadratures]
   Eigen::MatrixXd G;  // n_o x n_p local Jacobian
   Eigen::MatrixXd D;  // n_o x |deps| total derivative
-  std::vector<int> columns;  // local columns perturbed
 };
 
 }  // namespace
