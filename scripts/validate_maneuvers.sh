@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 6 validation (long: rto_lower ~30 min on 2 cores, rto_upper and cto stop at their 1-h
+# Issue 6 validation (long: rto_lower 16-30 min on 2 cores, rto_upper and cto stop at their 1-h
 # limit, not yet converged; docs/maneuvers.md "Status"; so not in the test suite): solves
 # the shipped hover maneuvers with DSMS at their default settings, then runs the test that reads
 # each written maneuver.csv and checks every terminal and path bound of the file
