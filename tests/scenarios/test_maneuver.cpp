@@ -158,8 +158,11 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   std::ofstream(dir + "sr1.yaml") << base + controls + "solver: {hessian: sr1}\n";
   EXPECT_EQ(LoadManeuver(dir + "sr1.yaml").hessian, optim::HessianApproximation::kDenseSr1);
   expect_error("hessian.yaml", base + controls + "solver: {hessian: exact}\n", "hessian");
-  // The glued rotor speed: the hub's by default (VehicleFlowMapOptions::hub_speed_states).
-  EXPECT_TRUE(LoadManeuver(dir + "ok.yaml").glue_hub_speed);
+  // The glued rotor speed: the shaft's by default, the hub's on request
+  // (VehicleFlowMapOptions::hub_speed_states).
+  EXPECT_FALSE(LoadManeuver(dir + "ok.yaml").glue_hub_speed);
+  std::ofstream(dir + "hub.yaml") << base + controls + "discretization: {arcs: 2, knots_per_arc: 2, glued_rotor_speed: hub}\n";
+  EXPECT_TRUE(LoadManeuver(dir + "hub.yaml").glue_hub_speed);
   std::ofstream(dir + "shaft.yaml") << base + controls + "discretization: {arcs: 2, knots_per_arc: 2, glued_rotor_speed: shaft}\n";
   EXPECT_FALSE(LoadManeuver(dir + "shaft.yaml").glue_hub_speed);
   std::ofstream(dir + "mean.yaml") << base + controls + "terminal: {q_degps: {value: 0, mean_revolutions: 1.5}}\n";

@@ -79,9 +79,11 @@ struct Maneuver {
   int arcs = 10;
   int knots_per_arc = 3;
   optim::ShootingMethod method = optim::ShootingMethod::kSingleMultiple;
-  /// `discretization.glued_rotor_speed`: true (`hub`, the default) glues each rotor's hub speed,
-  /// false (`shaft`) its shaft speed (VehicleFlowMapOptions::hub_speed_states).
-  bool glue_hub_speed = true;
+  /// `discretization.glued_rotor_speed`: false (`shaft`, the default) glues each rotor's shaft
+  /// speed, true (`hub`) its hub speed (VehicleFlowMapOptions::hub_speed_states; docs/maneuvers.md
+  /// "Which states are glued": the hub speed's smaller linearization errors did not make the
+  /// full solves converge faster).
+  bool glue_hub_speed = false;
   int max_iterations = 300;
   double tolerance = 1e-6;             ///< Ipopt tol (scaled NLP)
   double constraint_tolerance = 1e-3;  ///< Ipopt constr_viol_tol, in the constraints' units
