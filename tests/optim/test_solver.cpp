@@ -140,8 +140,10 @@ TEST(Solver, WarmStartFromPreviousSolution) {
 }
 
 // Ipopt's restoration phase asks the Hessian callback for the constraints' curvature alone
-// (obj_factor 0, its own multipliers); the dense quasi-Newton matrices take no pair from it and
-// the solve, started in the restoration phase, still ends at the optimum of a cold start.
+// (obj_factor 0, its own multipliers), and the dense quasi-Newton matrices then hand back their
+// matrix without taking a pair. This exercises that path (a solve started in the restoration
+// phase ends at the optimum of a cold start); it does not show the skipped pairs' benefit: on
+// this small problem the solve also converged with them taken (checked by hand, 2026-12-21).
 TEST(Solver, QuasiNewtonThroughTheRestorationPhase) {
   auto p = examples::brachistochrone(4, 4, 25);
   for (HessianApproximation h : {HessianApproximation::kDenseBfgs, HessianApproximation::kDenseSr1}) {
@@ -152,7 +154,8 @@ TEST(Solver, QuasiNewtonThroughTheRestorationPhase) {
     ASSERT_TRUE(cold.success()) << cold.message;
     // Started in the restoration phase and kept there until the infeasibility has fallen 1000-fold
     // (Ipopt's default 0.9 leaves it after its first step, before a second Hessian is asked for):
-    // 10 restoration iterations, 6 of them after the matrix exists (counted by hand, 2026-12-21).
+    // 10 restoration iterations over the two runs, 6 of them after the matrix exists (counted by
+    // hand with a temporary print, 2026-12-21).
     o.ipopt_string_options["start_with_resto"] = "yes";
     o.ipopt_numeric_options["required_infeasibility_reduction"] = 1e-3;
     const SolveResult resto = solve(p.ocp, *p.flow, o);
