@@ -941,20 +941,27 @@ bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* 
       h = m.step_for(T, m.time_typical(), 0.0);
     }
     const double v0 = *v;
-    const double h_plus = (v0 + h) - v0;  // exactly representable step
+    const double h_plus = (v0 + h) - v0, h_minus = v0 - (v0 - h);  // exactly representable steps
     Eigen::VectorXd o_plus, o_minus;
     *v = v0 + h_plus;
-    status[i] = m.integrate(worker, k, xs, U, Tp, &o_plus);
-    if (!status[i].ok) return;
-    if (central) {
-      const double h_minus = v0 - (v0 - h);
-      *v = v0 - h_minus;
-      status[i] = m.integrate(worker, k, xs, U, Tp, &o_minus);
-      if (!status[i].ok) return;
-      w.G.col(p) = (o_plus - o_minus) / (h_plus + h_minus);
-    } else {
+    const FlowStatus plus = m.integrate(worker, k, xs, U, Tp, &o_plus);
+    if (plus.ok && !central) {
       w.G.col(p) = (o_plus - w.o) / h_plus;
+      return;
     }
+    // The other side: the central difference's second point, or the way round a flow map that
+    // fails just above the point (a table edge, a blow-up): a one-sided difference from below,
+    // of the same order as the forward one.
+    *v = v0 - h_minus;
+    const FlowStatus minus = m.integrate(worker, k, xs, U, Tp, &o_minus);
+    if (plus.ok && minus.ok)
+      w.G.col(p) = (o_plus - o_minus) / (h_plus + h_minus);
+    else if (plus.ok)
+      w.G.col(p) = (o_plus - w.o) / h_plus;
+    else if (minus.ok)
+      w.G.col(p) = (w.o - o_minus) / h_minus;
+    else
+      status[i] = FlowStatus::failure(plus.message + "; stepped the other way: " + minus.message);
   });
   for (const auto& s : status)
     if (!s.ok) {

@@ -316,3 +316,93 @@ TEST(Jacobian, LagrangianBlocksByArc) {
 
 }  // namespace
 }  // namespace proprotor::optim
+
+namespace proprotor::optim {
+namespace {
+
+// A flow map that fails on arcs longer or shorter than limits, as a vehicle model fails past a
+// table's edge or blows up: at a point just below the upper limit every step up in T_f fails.
+class FailsOutsideDurations final : public FlowMap {
+ public:
+  FailsOutsideDurations(const FlowMap& inner, double min_duration_s, double max_duration_s)
+      : inner_(inner.clone()), min_duration_s_(min_duration_s), max_duration_s_(max_duration_s) {}
+  std::vector<std::string> state_names() const override { return inner_->state_names(); }
+  std::vector<std::string> control_names() const override { return inner_->control_names(); }
+  std::vector<std::string> output_names() const override { return inner_->output_names(); }
+  FlowStatus integrate_arc(const Eigen::VectorXd& x, const ArcControl& u, const ArcRequest& r,
+                           ArcSolution* s) override {
+    const double d = r.t_end - r.t_start;
+    if (d > max_duration_s_) return FlowStatus::failure("arc too long");
+    if (d < min_duration_s_) return FlowStatus::failure("arc too short");
+    return inner_->integrate_arc(x, u, r, s);
+  }
+  std::unique_ptr<FlowMap> clone() const override {
+    return std::make_unique<FailsOutsideDurations>(*inner_, min_duration_s_, max_duration_s_);
+  }
+
+ private:
+  std::unique_ptr<FlowMap> inner_;
+  double min_duration_s_, max_duration_s_;
+};
+
+// Where the step up fails, the difference is taken from below. Against the central reference of the
+// model that does not fail: with forward differences the backward one has the forward one's error
+// (h |f''| / 2, h = sqrt(eps) T_f; 1e-6 as in ForwardDifferencesMatchCentralReference); with
+// central differences the one side left gives a one-sided difference with the central step
+// (h = cbrt(eps) T_f = 1.2e-5 s here), whose error h |f''| / 2 is 1e-3 for the curvature
+// (|f''| <= ~130) that 1e-6 allows the forward step. Only the T_f column may differ from the
+// Jacobian of the model that does not fail. Where both sides fail the evaluation fails with both
+// reasons.
+TEST(Jacobian, StepsTheOtherWayWhereTheFlowMapFailsAbove) {
+  const int arcs = 4;  // uniform grid: every arc lasts T_f / 4
+  auto p = examples::coupled_test_problem(arcs, 3);
+  for (FiniteDifference scheme : {FiniteDifference::kForward, FiniteDifference::kCentral}) {
+    const double tolerance = scheme == FiniteDifference::kForward ? 1e-6 : 1e-3;
+    for (ShootingMethod method : kMethods) {
+      TranscriptionOptions opt;
+      opt.scheme = scheme;
+      opt.num_threads = 2;
+      ShootingTranscription good(p.ocp, *p.flow, method, opt);
+      const Eigen::VectorXd z = test_point(good);
+      int it = -1;
+      for (int j = 0; j < good.num_variables(); ++j)
+        if (good.variable_name(j) == "final_time") it = j;
+      ASSERT_GE(it, 0);
+      const double arc_s = z(it) / arcs;
+      FailsOutsideDurations edge(*p.flow, 0.0, arc_s * (1 + 1e-12));
+      ShootingTranscription bad(p.ocp, edge, method, opt);
+      Eigen::VectorXd g1, v1, g2, v2;
+      ASSERT_TRUE(good.jacobian(z, &g1, &v1)) << good.message();
+      ASSERT_TRUE(bad.jacobian(z, &g2, &v2)) << to_string(method) << ": " << bad.message();
+      EXPECT_GT(bad.counters().flowmap_failures, 0);
+      const Reference ref = central_reference(good, z);
+      const Eigen::MatrixXd J1 = dense(good, v1), J2 = dense(bad, v2);
+      double worst = 0;
+      for (int i = 0; i < J1.rows(); ++i) {
+        const double err = std::abs(J2(i, it) - ref.jacobian(i, it)) /
+                           (1.0 + ref.jacobian.row(i).cwiseAbs().maxCoeff());
+        worst = std::max(worst, err);
+        EXPECT_LT(err, tolerance) << to_string(method) << ": d " << good.constraint_name(i)
+                                  << " / d final_time";
+        for (int j = 0; j < J1.cols(); ++j) {
+          if (j == it) continue;
+          EXPECT_EQ(J2(i, j), J1(i, j)) << good.constraint_name(i) << ", " << good.variable_name(j);
+        }
+      }
+      EXPECT_LT(std::abs(g2(it) - ref.gradient(it)) / (1.0 + ref.gradient.cwiseAbs().maxCoeff()),
+                tolerance);
+      std::printf("[one-sided T_f %s %s] max rel. error %.2e\n", to_string(method),
+                  scheme == FiniteDifference::kForward ? "forward" : "central", worst);
+      // Both sides fail: a flow map that integrates only arcs of the point's own length.
+      FailsOutsideDurations tight(*p.flow, arc_s * (1 - 1e-12), arc_s * (1 + 1e-12));
+      ShootingTranscription none(p.ocp, tight, method, opt);
+      EXPECT_FALSE(none.jacobian(z, &g2, &v2));
+      EXPECT_NE(none.message().find("arc too long; stepped the other way: arc 0: arc too short"),
+                std::string::npos)
+          << none.message();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace proprotor::optim

@@ -24,7 +24,8 @@ enum class ShootingMethod {
 /// "dss", "dms" or "dsms".
 const char* to_string(ShootingMethod method);
 
-/// Finite-difference scheme for the arc Jacobians.
+/// Finite-difference scheme for the arc Jacobians. A column whose step up fails is taken one-sided
+/// from below (docs/optim.md, "Derivatives").
 enum class FiniteDifference { kForward, kCentral };
 
 /// Options of the transcription's derivative computation.
