@@ -567,8 +567,8 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     default: result.status = SolveStatus::kSolverFailure; break;
   }
   // A flow-map failure that ended the solve (failed evaluation at the last point, or an error
-  // status after failures) is an integrator failure.
-  if (!result.success() && cnt.flowmap_failures > 0 &&
+  // status after failures the Jacobian did not get round) is an integrator failure.
+  if (!result.success() && cnt.flowmap_failures > cnt.flowmap_failures_recovered &&
       (nlp->last_eval_failed_ || result.status == SolveStatus::kSolverFailure ||
        result.status == SolveStatus::kInfeasible))
     result.status = SolveStatus::kIntegratorFailure;

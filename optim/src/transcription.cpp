@@ -145,7 +145,7 @@ struct ShootingTranscription::Impl {
   double eval_objective = 0;
   Eigen::VectorXd eval_g;
   std::string message;
-  std::atomic<long> n_flow{0}, n_fail{0}, n_func{0}, n_jac{0};
+  std::atomic<long> n_flow{0}, n_fail{0}, n_recovered{0}, n_func{0}, n_jac{0};
   double t_func = 0, t_jac = 0, t_chain = 0;
 
   int knot_var(int knot, int m) const { return knot_offset + knot * nu + m; }
@@ -954,14 +954,14 @@ bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* 
     // of the same order as the forward one.
     *v = v0 - h_minus;
     const FlowStatus minus = m.integrate(worker, k, xs, U, Tp, &o_minus);
-    if (plus.ok && minus.ok)
+    if (plus.ok && minus.ok) {
       w.G.col(p) = (o_plus - o_minus) / (h_plus + h_minus);
-    else if (plus.ok)
-      w.G.col(p) = (o_plus - w.o) / h_plus;
-    else if (minus.ok)
-      w.G.col(p) = (w.o - o_minus) / h_minus;
-    else
+    } else if (plus.ok || minus.ok) {
+      w.G.col(p) = plus.ok ? (o_plus - w.o) / h_plus : (w.o - o_minus) / h_minus;
+      ++m.n_recovered;
+    } else {
       status[i] = FlowStatus::failure(plus.message + "; stepped the other way: " + minus.message);
+    }
   });
   for (const auto& s : status)
     if (!s.ok) {
@@ -1153,6 +1153,7 @@ EvaluationCounters ShootingTranscription::counters() const {
   EvaluationCounters c;
   c.flowmap_evaluations = impl_->n_flow;
   c.flowmap_failures = impl_->n_fail;
+  c.flowmap_failures_recovered = impl_->n_recovered;
   c.function_evaluations = impl_->n_func;
   c.jacobian_evaluations = impl_->n_jac;
   c.function_seconds = impl_->t_func;

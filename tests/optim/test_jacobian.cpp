@@ -375,6 +375,7 @@ TEST(Jacobian, StepsTheOtherWayWhereTheFlowMapFailsAbove) {
       ASSERT_TRUE(good.jacobian(z, &g1, &v1)) << good.message();
       ASSERT_TRUE(bad.jacobian(z, &g2, &v2)) << to_string(method) << ": " << bad.message();
       EXPECT_GT(bad.counters().flowmap_failures, 0);
+      EXPECT_EQ(bad.counters().flowmap_failures_recovered, bad.counters().flowmap_failures);
       const Reference ref = central_reference(good, z);
       const Eigen::MatrixXd J1 = dense(good, v1), J2 = dense(bad, v2);
       double worst = 0;

@@ -69,6 +69,8 @@ struct EvaluationCounters {
   long function_evaluations = 0; ///< evaluate() calls that integrated
   long jacobian_evaluations = 0; ///< jacobian() calls that integrated
   long flowmap_failures = 0;     ///< failed arc integrations
+  /// of those, finite-difference steps the Jacobian got round by stepping the other way
+  long flowmap_failures_recovered = 0;
   double function_seconds = 0.0; ///< wall time in evaluate()
   double jacobian_seconds = 0.0; ///< wall time in jacobian() (includes chain_rule_seconds)
   double chain_rule_seconds = 0.0; ///< part of jacobian_seconds spent in the chain rule along arcs
