@@ -403,9 +403,31 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
   options->warm_start_constraint_multipliers = Eigen::VectorXd::Zero(m);
   options->warm_start_lower_bound_multipliers = Eigen::VectorXd::Zero(n);
   options->warm_start_upper_bound_multipliers = Eigen::VectorXd::Zero(n);
-  for (int i = 0; i < m; ++i)
-    if (const auto it = pc.find(tr.constraint_name(i)); it != pc.end())
-      options->warm_start_constraint_multipliers(i) = previous.constraint_multipliers(it->second), ++nc;
+  // A path row is named by its arc and sample index ("path(q)@arc3.s1"), not by its time: with
+  // another samples_per_arc the same name is another instant, so path rows are carried only where
+  // their arc has as many samples of the quantity as before.
+  std::vector<std::string> names(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i) names[static_cast<size_t>(i)] = tr.constraint_name(i);
+  auto path_arc = [](const std::string& name) {
+    return name.rfind("path(", 0) == 0 ? name.substr(0, name.rfind(".s")) : std::string();
+  };
+  auto samples = [&](const std::vector<std::string>& list) {
+    std::map<std::string, int> count;  // "path(q)@arc3" -> rows
+    for (const auto& s : list)
+      if (const std::string key = path_arc(s); !key.empty()) ++count[key];
+    return count;
+  };
+  const std::map<std::string, int> path_now = samples(names), path_before = samples(previous.constraint_names);
+  for (int i = 0; i < m; ++i) {
+    const std::string& name = names[static_cast<size_t>(i)];
+    const auto it = pc.find(name);
+    if (it == pc.end()) continue;
+    if (const std::string key = path_arc(name); !key.empty()) {
+      const auto before = path_before.find(key);
+      if (before == path_before.end() || before->second != path_now.at(key)) continue;
+    }
+    options->warm_start_constraint_multipliers(i) = previous.constraint_multipliers(it->second), ++nc;
+  }
   for (int j = 0; j < n; ++j)
     if (const auto it = pv.find(tr.variable_name(j)); it != pv.end()) {
       from_v[static_cast<size_t>(j)] = it->second;

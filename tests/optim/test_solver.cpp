@@ -3,11 +3,13 @@
 
 #include <atomic>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "proprotor/optim/example_problems.h"
 #include "proprotor/optim/solver.h"
+#include "proprotor/optim/transcription.h"
 
 namespace proprotor::optim {
 namespace {
@@ -137,6 +139,37 @@ TEST(Solver, WarmStartFromPreviousSolution) {
   s.warm_start_lower_bound_multipliers = Eigen::VectorXd::Zero(1);
   s.warm_start_upper_bound_multipliers = Eigen::VectorXd::Zero(1);
   EXPECT_THROW(solve(p.ocp, *p.flow, s), std::invalid_argument);
+}
+
+// Path rows are named by arc and sample index, so with another samples_per_arc their multipliers
+// are not carried (the same name would be another instant); the other rows still are.
+TEST(Solver, WarmStartCarriesPathMultipliersOnlyAtTheSameSamples) {
+  auto coarse = examples::bryson_denham(1.0 / 9.0, 3, 3, 2, 10);
+  SolverOptions o;
+  o.method = ShootingMethod::kMultiple;
+  const SolveResult r = solve(coarse.ocp, *coarse.flow, o);
+  ASSERT_TRUE(r.success()) << r.message;
+  int path_rows = 0;
+  for (const auto& n : r.constraint_names) path_rows += n.rfind("path(", 0) == 0;
+  ASSERT_GT(path_rows, 0);
+  SolverOptions same = o;
+  EXPECT_EQ(carry_warm_start(r, coarse.ocp, *coarse.flow, &same).rfind("multipliers of " + std::to_string(r.num_constraints) + "/", 0), 0u);
+  EXPECT_EQ(same.warm_start_constraint_multipliers, r.constraint_multipliers);
+  auto fine = examples::bryson_denham(1.0 / 9.0, 3, 3, 3, 10);  // 3 path samples per arc
+  SolverOptions other = o;
+  const std::string said = carry_warm_start(r, fine.ocp, *fine.flow, &other);
+  const int m = static_cast<int>(other.warm_start_constraint_multipliers.size());
+  EXPECT_EQ(said.rfind("multipliers of " + std::to_string(r.num_constraints - path_rows) + "/" + std::to_string(m), 0), 0u) << said;
+  ShootingTranscription tr(fine.ocp, *fine.flow, o.method, TranscriptionOptions{});
+  std::map<std::string, double> before;
+  for (int i = 0; i < r.num_constraints; ++i) before[r.constraint_names[static_cast<size_t>(i)]] = r.constraint_multipliers(i);
+  for (int i = 0; i < m; ++i) {
+    const std::string name = tr.constraint_name(i);
+    if (name.rfind("path(", 0) == 0)
+      EXPECT_EQ(other.warm_start_constraint_multipliers(i), 0.0) << name;
+    else
+      EXPECT_EQ(other.warm_start_constraint_multipliers(i), before.at(name)) << name;
+  }
 }
 
 // Ipopt's restoration phase asks the Hessian callback for the constraints' curvature alone
