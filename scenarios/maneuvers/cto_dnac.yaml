@@ -71,15 +71,17 @@ terminal:                   # paper: p = q = r = 0, -10 <= VZ <= -0.5 m/s, -10 <
 path:
   # Rotor speed as in rto_lower.yaml; H >= 35 ft = 10.67 m along the whole maneuver (eq. 22).
   NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}
-  H_m: {lower: 10.668, samples_per_arc: 4}
+  # 8 samples per arc, as theta below: with 4 the hover CTO's lowest point, at 15.04 s, was
+  # 0.017 m under the bound between two samples (tolerance 0.01 m).
+  H_m: {lower: 10.668, samples_per_arc: 8}
   # Pitch attitude within +-10 deg along the whole maneuver (our values): the paper's RTO upper
   # branch "reaches its lower bound" in mid-maneuver and its figures draw attitude bounds, but it
   # gives no values; +-10 deg is its CTO terminal window. Without it the helicopter mode noses
   # down to -13.7 deg (RTO upper) and -13.0 deg (CTO) and tilting the nacelles adds nothing
   # (docs/maneuvers.md, comparison table).
-  # 8 samples per arc (0.12 s apart in a 10-s maneuver): the nose rides its -10 deg bound for
-  # seconds, and with 4 samples the hover RTO upper dipped 0.037 deg below it between two
-  # (t = 1.59 s in the CSV; tolerance 0.01 deg).
+  # 8 samples per arc: the nose rides its -10 deg bound for seconds, and with 4 it dipped below
+  # it between two samples in the CSV by 0.037 deg (hover RTO upper, 1-s arcs) and 0.38 deg
+  # (hover CTO, 1.5-s arcs); tolerance 0.01 deg.
   theta_deg: {lower: -10, upper: 10, samples_per_arc: 8}
 discretization:
   arcs: 10

@@ -76,9 +76,9 @@ path:
   # gives no values; +-10 deg is its CTO terminal window. Without it the helicopter mode noses
   # down to -13.7 deg (RTO upper) and -13.0 deg (CTO) and tilting the nacelles adds nothing
   # (docs/maneuvers.md, comparison table).
-  # 8 samples per arc (0.12 s apart in a 10-s maneuver): the nose rides its -10 deg bound for
-  # seconds, and with 4 samples the hover RTO upper dipped 0.037 deg below it between two
-  # (t = 1.59 s in the CSV; tolerance 0.01 deg).
+  # 8 samples per arc: the nose rides its -10 deg bound for seconds, and with 4 it dipped below
+  # it between two samples in the CSV by 0.037 deg (hover RTO upper, 1-s arcs) and 0.38 deg
+  # (hover CTO, 1.5-s arcs); tolerance 0.01 deg.
   theta_deg: {lower: -10, upper: 10, samples_per_arc: 8}
 discretization:
   arcs: 10
