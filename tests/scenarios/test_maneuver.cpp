@@ -58,6 +58,10 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(b->lower, 0.0);
         EXPECT_EQ(b->upper, 0.0);
       }
+      // The nose rides the path attitude bound for seconds: 8 samples per arc (file comment).
+      if (const ManeuverBound* pt = Find(m.path, "theta_deg")) {
+        EXPECT_EQ(pt->samples_per_arc, 8);
+      }
       const ManeuverBound* vz = Find(m.terminal, "VZ_mps");
       const ManeuverBound* theta = Find(m.terminal, "theta_deg");
       ASSERT_TRUE(vz && theta);
@@ -68,6 +72,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         const ManeuverBound* h = Find(m.path, "H_m");
         ASSERT_NE(h, nullptr);
         EXPECT_NEAR(h->lower, 35 * kFoot, 1e-3);
+        EXPECT_EQ(h->samples_per_arc, 8);  // the lowest point fell between 4 samples (file comment)
         EXPECT_NE(Find(m.terminal, "NR_pct"), nullptr);
       } else {
         const ManeuverBound* h = Find(m.terminal, "H_m");
@@ -120,6 +125,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ((*eb)[i].lower, (*xb)[i].lower);
         EXPECT_EQ((*eb)[i].upper, (*xb)[i].upper);
         EXPECT_EQ((*eb)[i].mean_revolutions, (*xb)[i].mean_revolutions);
+        EXPECT_EQ((*eb)[i].samples_per_arc, (*xb)[i].samples_per_arc);
       }
     }
   }
