@@ -422,10 +422,8 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
     const std::string& name = names[static_cast<size_t>(i)];
     const auto it = pc.find(name);
     if (it == pc.end()) continue;
-    if (const std::string key = path_arc(name); !key.empty()) {
-      const auto before = path_before.find(key);
-      if (before == path_before.end() || before->second != path_now.at(key)) continue;
-    }
+    // (The previous solve has this row, so it has the key too.)
+    if (const std::string key = path_arc(name); !key.empty() && path_before.at(key) != path_now.at(key)) continue;
     options->warm_start_constraint_multipliers(i) = previous.constraint_multipliers(it->second), ++nc;
   }
   for (int j = 0; j < n; ++j)
