@@ -157,18 +157,6 @@ Maneuver LoadManeuver(const std::string& path) {
     m.final_time_guess_s = t.Number("guess_s", Bounds::Closed(m.final_time_lower_s, m.final_time_upper_s), "s");
     t.Finish();
   }
-  if (root.Has("guess")) {
-    const MapReader g = root.Map("guess");
-    m.guess_pilot = g.Choice("pilot", {"hold", "stabilized"}) == "stabilized" ? Maneuver::GuessPilot::kStabilized
-                                                                             : Maneuver::GuessPilot::kHold;
-    PilotLawOptions& l = m.guess_law;
-    l.rotor_speed_target_pct = g.NumberOr("NR_pct", NAN, Bounds::Closed(50, 130), "%");
-    l.pitch_change_rad = g.NumberOr("pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
-    l.flare_s = g.NumberOr("flare_s", 0.0, Bounds::Closed(0, m.final_time_guess_s), "s");
-    l.flare_rotor_speed_pct = g.NumberOr("flare_NR_pct", NAN, Bounds::Closed(50, 130), "%");
-    l.flare_pitch_change_rad = g.NumberOr("flare_pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
-    g.Finish();
-  }
   {
     const MapReader c = root.Map("controls");
     for (const ChannelUnit& ch : kChannels) {
@@ -186,6 +174,22 @@ Maneuver LoadManeuver(const std::string& path) {
     }
     c.Finish();  // unknown channels first: they say more than "none given"
     if (m.controls.empty()) c.FailHere("expected at least one of collective, longitudinal, lateral, pedal, nacelle");
+  }
+  if (root.Has("guess")) {
+    const MapReader g = root.Map("guess");
+    m.guess_pilot = g.Choice("pilot", {"hold", "stabilized"}) == "stabilized" ? Maneuver::GuessPilot::kStabilized
+                                                                             : Maneuver::GuessPilot::kHold;
+    PilotLawOptions& l = m.guess_law;
+    l.rotor_speed_target_pct = g.NumberOr("NR_pct", NAN, Bounds::Closed(50, 130), "%");
+    l.pitch_change_rad = g.NumberOr("pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
+    l.flare_s = g.NumberOr("flare_s", 0.0, Bounds::Closed(0, m.final_time_guess_s), "s");
+    l.flare_rotor_speed_pct = g.NumberOr("flare_NR_pct", NAN, Bounds::Closed(50, 130), "%");
+    l.flare_pitch_change_rad = g.NumberOr("flare_pitch_change_deg", 0.0, Bounds::Closed(-30, 30), "deg") * kDeg;
+    l.nacelle_change_rad = g.NumberOr("nacelle_change_deg", 0.0, Bounds::Closed(-90, 90), "deg") * kDeg;
+    if (l.nacelle_change_rad != 0 &&
+        std::none_of(m.controls.begin(), m.controls.end(), [](const ManeuverControl& mc) { return mc.name == "nacelle"; }))
+      g.Fail("nacelle_change_deg", "expected 0 without a controls.nacelle entry (the guess can only tilt a nacelle control)");
+    g.Finish();
   }
   if (root.Has("terminal")) m.terminal = ReadBounds(root.Map("terminal"), false);
   if (root.Has("path")) m.path = ReadBounds(root.Map("path"), true);
@@ -446,7 +450,9 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         u0[j] = c.guess, lo[j] = c.lower, hi[j] = c.upper;
       }
       x[iz] = -m.initial_height_upper_m;
-      const auto fl = std::make_shared<PilotLawFlight>(FlyPilotLaw(flow, x, u0, lo, hi, m.final_time_guess_s, m.guess_law));
+      PilotLawOptions law = m.guess_law;
+      law.nacelle_rate_radps = vehicle.nacelle.actuator_rate_limit_radps;  // the rate bound of the nacelle control
+      const auto fl = std::make_shared<PilotLawFlight>(FlyPilotLaw(flow, x, u0, lo, hi, m.final_time_guess_s, law));
       if (!fl->ok) {
         res.solve.status = optim::SolveStatus::kSolverFailure;
         res.solve.message = "guess: " + fl->message;

@@ -56,6 +56,7 @@ PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, cons
                                    IndexOf(outputs, "q_degps", "output"), IndexOf(outputs, "r_degps", "output")};
   const int i_phi = IndexOf(outputs, "phi_deg", "output");
   const int i_theta = IndexOf(outputs, "theta_deg", "output");
+  const int i_nacelle = o.nacelle_change_rad != 0 ? IndexOf(controls, "nacelle", "control") : -1;
 
   PilotLawFlight f;
   // 1. Identification.
@@ -124,6 +125,10 @@ PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, cons
     const Eigen::Vector4d du = lu.solve(a);
     Eigen::VectorXd un = u0;
     for (int j = 0; j < 4; ++j) un[ch[j]] += du[j];
+    if (i_nacelle >= 0) {
+      const double step = o.nacelle_rate_radps * dt;
+      un[i_nacelle] = std::clamp(u0[i_nacelle] + (1 - w) * o.nacelle_change_rad, u[i_nacelle] - step, u[i_nacelle] + step);
+    }
     un = un.cwiseMax(u_lower).cwiseMin(u_upper);
     st = Segment(flow, t, t + dt, u, un, &x, &y);
     if (!st.ok) {

@@ -189,6 +189,15 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   EXPECT_EQ(law.guess_law.flare_rotor_speed_pct, 86.0);
   EXPECT_TRUE(std::isnan(law.guess_law.rotor_speed_target_pct));
   EXPECT_EQ(LoadManeuver(dir + "ok.yaml").guess_pilot, Maneuver::GuessPilot::kHold);
+  // A DNAC guess tilts the nacelle control (degrees at the interface); without one it is an error.
+  std::ofstream(dir + "law_nacelle.yaml")
+      << base + "controls: {collective: {lower_pct: 0, upper_pct: 100, rate_weight: 1}, "
+                "nacelle: {lower_deg: 60, upper_deg: 95, rate_weight: 1}}\n"
+                "guess: {pilot: stabilized, nacelle_change_deg: -10}\n";
+  EXPECT_NEAR(LoadManeuver(dir + "law_nacelle.yaml").guess_law.nacelle_change_rad, -10 * kDeg, 1e-12);
+  EXPECT_EQ(law.guess_law.nacelle_change_rad, 0.0);
+  expect_error("law_nacelle_none.yaml", base + controls + "guess: {pilot: stabilized, nacelle_change_deg: -10}\n",
+               "nacelle_change_deg");
   expect_error("law_choice.yaml", base + controls + "guess: {pilot: autopilot}\n", "pilot");
   expect_error("flare.yaml", base + controls + "guess: {pilot: stabilized, flare_s: 6}\n", "flare_s");  // > T_f guess 5 s
   expect_error("law_key.yaml", base + controls + "guess: {pilot: stabilized, pitch_deg: 3}\n", "pitch_deg");

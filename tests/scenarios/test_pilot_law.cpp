@@ -70,6 +70,64 @@ TEST(PilotLaw, IdentifiesTheEffectivenessAndHoldsItsTargetsAgainstADisturbance) 
   EXPECT_LT((a.B * (v - a.u0) + a.d).cwiseAbs().maxCoeff(), 0.01);
 }
 
+// The nacelle of a DNAC guess: open-loop to its start value + nacelle_change_rad at the rate
+// limit, held, and back over the flare along the smooth step (the rate limit still applying).
+// Here it pitches the aircraft (q' += 40 deg/s^2 per rad of tilt), which the stick cancels.
+TEST(PilotLaw, TiltsTheNacelleAtItsRateLimitAndBackOverTheFlare) {
+  const std::vector<std::string> names = {"NR_pct", "phi_deg", "theta_deg", "psi_deg", "p_degps", "q_degps", "r_degps"};
+  const double n0 = M_PI / 2;
+  auto rhs = [n0](double, const Eigen::VectorXd& x, const Eigen::VectorXd& u, const Eigen::VectorXd&, Eigen::VectorXd& xd) {
+    // controls: collective, lateral, longitudinal, pedal, nacelle; effectiveness diagonal
+    xd << -90 * (u[0] - 0.45), x[4], x[5], x[6], 55 * u[1], 75 * u[2] + 40 * (u[4] - n0), 22 * u[3];
+  };
+  auto out = [](double, const Eigen::VectorXd& x, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& y) { y = x; };
+  optim::Rk4FlowMap flow(names, {"collective", "lateral", "longitudinal", "pedal", "nacelle"}, names, rhs, out, 20);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(7);
+  x0[0] = 98;
+  const Eigen::VectorXd u0 = (Eigen::VectorXd(5) << 0.45, 0, 0, 0, n0).finished();
+  const Eigen::VectorXd lo = (Eigen::VectorXd(5) << -1, -1, -1, -1, 1.0).finished();
+  const Eigen::VectorXd hi = (Eigen::VectorXd(5) << 1, 1, 1, 1, 1.7).finished();
+  PilotLawOptions o;
+  o.nacelle_change_rad = -20 * M_PI / 180;
+  o.nacelle_rate_radps = 7.5 * M_PI / 180;
+  o.flare_s = 4;  // the nacelle target returns over 6-9 s (3/4 of the flare); the smooth step's
+                  // steepest slope, 1.5 x 20 deg / 3 s = 10 deg/s, is above the rate limit
+  const PilotLawFlight f = FlyPilotLaw(flow, x0, u0, lo, hi, 10.0, o);
+  ASSERT_TRUE(f.ok) << f.message;
+  const double step = o.nacelle_rate_radps * 0.05;  // per 0.05-s update
+  const Eigen::RowVectorXd n = f.controls.row(4);
+  ASSERT_EQ(n.size(), 201);
+  EXPECT_EQ(n[0], n0);
+  for (Eigen::Index k = 1; k < n.size(); ++k) EXPECT_LE(std::abs(n[k] - n[k - 1]), step * (1 + 1e-12)) << k;
+  // At the rate limit from the start: 20 deg at 7.5 deg/s takes 2.67 s (53.3 updates).
+  EXPECT_NEAR(n[53], n0 - 53 * step, 1e-12);
+  for (int k = 54; k <= 120; ++k) EXPECT_NEAR(n[k], n0 + o.nacelle_change_rad, 1e-12) << k;  // held to the flare (6 s)
+  EXPECT_GT(n[150], n0 + 0.75 * o.nacelle_change_rad);  // on its way back at 7.5 s
+  EXPECT_LT(n[150], n0 + 0.25 * o.nacelle_change_rad);
+  EXPECT_NEAR(n[200], n0, 1e-12);                       // back at 10 s
+  // The pitch loop takes over the nacelle's moment (14 deg/s^2 at 20 deg): by 6 s the stick's
+  // moment cancels it to 10 % (the attitude error, 4.3 deg at its peak at 3.5 s, is then 1.7 deg
+  // and still decaying: the slowest closed-loop pole is -0.71 /s).
+  EXPECT_NEAR(75 * f.controls(2, 120) + 40 * o.nacelle_change_rad, 0.0, 0.1 * 40 * std::abs(o.nacelle_change_rad));
+}
+
+TEST(PilotLaw, NamesAMissingNacelleControl) {
+  LinearAircraft a;
+  a.B = Eigen::Matrix4d::Identity();
+  a.d.setZero();
+  a.u0.setZero();
+  optim::Rk4FlowMap flow = a.Map();
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(4);
+  PilotLawOptions o;
+  o.nacelle_change_rad = -0.1;
+  try {
+    FlyPilotLaw(flow, Eigen::VectorXd::Zero(7), z, z, z, 1.0, o);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control 'nacelle'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PilotLaw, NamesAMissingOutput) {
   optim::Rk4FlowMap flow({"x"}, {"collective", "lateral", "longitudinal", "pedal"}, {"NR_pct"},
                          [](double, const Eigen::VectorXd&, const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::VectorXd& xd) { xd.setZero(); },

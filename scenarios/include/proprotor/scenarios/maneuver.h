@@ -67,7 +67,8 @@ struct Maneuver {
   double final_time_guess_s = 5.0;
   /// `guess.pilot`: how the cold guess flies (a previous solution overrides it). kHold: the trim
   /// controls held; kStabilized: FlyPilotLaw (pilot_law.h), collective on rotor speed, sticks on
-  /// attitude (`guess.NR_pct`, `pitch_change_deg`, `flare_s`, `flare_NR_pct`, `flare_pitch_change_deg`).
+  /// attitude (`guess.NR_pct`, `pitch_change_deg`, `flare_s`, `flare_NR_pct`, `flare_pitch_change_deg`),
+  /// a nacelle control open-loop at its rate limit (`nacelle_change_deg`).
   enum class GuessPilot { kHold, kStabilized };
   GuessPilot guess_pilot = GuessPilot::kHold;
   PilotLawOptions guess_law;  ///< targets of kStabilized (gains: PilotLawOptions defaults)

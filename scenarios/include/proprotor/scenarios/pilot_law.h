@@ -4,7 +4,8 @@
 ///
 /// The pilot holds the rotor speed with the collective, the pitch and roll attitudes with the
 /// longitudinal and lateral sticks and the heading with the pedal; a nacelle control, if
-/// any, stays where it starts. It is a sampled linear law on an identified control-effectiveness
+/// any, is moved open-loop to its start value plus nacelle_change_rad at no more than
+/// nacelle_rate_radps and back over the flare (along the same smooth step). It is a sampled linear law on an identified control-effectiveness
 /// matrix, no model knowledge beyond the flow map:
 ///  1. Identification: from x0, the flight with the starting controls u0 held and the flights
 ///     with one channel stepped by `identification_step` (fraction of travel) are integrated over
@@ -41,6 +42,8 @@ struct PilotLawOptions {
   double flare_s = 0.0;                  ///< length of the final flare, s (0: none)
   double flare_rotor_speed_pct = NAN;    ///< NR target at the end of the flare, %; NaN: no change
   double flare_pitch_change_rad = 0.0;   ///< pitch target at the end of the flare minus the initial pitch, rad
+  double nacelle_change_rad = 0.0;       ///< nacelle target minus the initial nacelle angle, rad (< 0 forward); needs a "nacelle" control if != 0
+  double nacelle_rate_radps = INFINITY;  ///< the most the nacelle control moves per second, rad/s
   double update_interval_s = 0.05;        ///< s between control updates
   double identification_time_s = 0.2;     ///< s of each identification flight
   double identification_step = 0.02;      ///< control step of the identification, control units
@@ -64,7 +67,8 @@ struct PilotLawFlight {
 /// The flow map needs the controls collective, longitudinal, lateral and pedal (any order, others
 /// held) and the outputs NR_pct, phi_deg, theta_deg, p_degps, q_degps, r_degps.
 /// @param u_lower, u_upper control limits (control units), size n_u
-/// @throws std::invalid_argument if a needed control or output is missing or sizes disagree.
+/// @throws std::invalid_argument if a needed control or output is missing (the "nacelle" control
+///         only when nacelle_change_rad != 0) or sizes disagree.
 PilotLawFlight FlyPilotLaw(optim::FlowMap& flow, const Eigen::VectorXd& x0, const Eigen::VectorXd& u0,
                            const Eigen::VectorXd& u_lower, const Eigen::VectorXd& u_upper, double t_end_s,
                            const PilotLawOptions& options = PilotLawOptions());
