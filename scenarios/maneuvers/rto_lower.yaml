@@ -73,10 +73,12 @@ solver:
   hessian: bfgs
   max_wall_time_s: 3600
 integrator:
-  # Fixed-step RK4, 2 ms (7 deg of azimuth at 589 rpm) instead of CVODE: the arc map is then
+  # Fixed-step RK4, 4 ms (14 deg of azimuth at 589 rpm) instead of CVODE: the arc map is then
   # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
-  # 1-10 % noise in them). Error 3e-6 relative over a 1-s arc against CVODE at 1e-11; stable to
-  # 4 ms with the M = 1 blades (M = 5 blades need <= 1 ms or CVODE). docs/maneuvers.md "Derivatives".
-  fixed_step_s: 0.002
+  # 1-10 % noise in them). Error 4.7e-5 relative over a 1-s arc against CVODE at 1e-11 (2 ms:
+  # 3.0e-6); the hover RTO lower ends 3 mm from the 2-ms optimum at half the cost per iteration.
+  # For the M = 1 blades only (flap 12.8 Hz, lag 13.7 Hz: |lambda h| <= 0.35); M = 5 blades need
+  # <= 1 ms or CVODE. docs/maneuvers.md "Derivatives".
+  fixed_step_s: 0.004
   fd_relative_step: 1.0e-6        # controls, T_f, H(0): step / typical value
   fd_state_relative_step: 1.0e-6  # arc start states

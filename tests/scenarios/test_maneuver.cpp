@@ -291,14 +291,14 @@ std::string ReducedRtoYaml(int max_iterations, double final_time_s = 3) {
        "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
        "solver: {max_iterations: "
     << max_iterations << ", tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
-       "integrator: {fixed_step_s: 0.002, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
+       "integrator: {fixed_step_s: 0.004, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
   return y.str();
 }
 
 // A reduced rejected take-off, solved in CI (the full rto_lower / rto_upper / cto problems take
 // tens of minutes and run in bench/bench_maneuver): XV-15 in hover, the right engine fails at
 // t = 0, the collective is the only control (two linear arcs), T_f = 3 s fixed, RK4 arcs at the
-// shipped files' 2-ms step; maximize H(0)
+// shipped files' 4-ms step; maximize H(0)
 // such that the aircraft reaches H = 3.5 m at T_f sinking at no more than 2.5 m/s (paper eq. 19
 // and its terminal conditions on H and V_Z), rotor speed within 85-104 %. The constraints are
 // checked on the written CSV (not the solver's flag), within the solver's constraint tolerance
