@@ -47,10 +47,13 @@ final_time:
   upper_s: 40
 # Guess: a stabilized pilot (scenarios/pilot_law.h) that holds the rotor speed with the
 # collective and noses down 10 deg to gain the fly-away speed (at -8 deg it reached 18 m/s and
-# still sank at 2 m/s after 15 s).
+# still sank at 2 m/s after 15 s). DNAC: the nacelles tilted 7 deg forward (at the conversion
+# rate), the nose lowered 3 deg: H(0) 63.26 m instead of 67.82 m, V_Z(T_f) 1.29 m/s over its
+# bound instead of 2.11 (docs/maneuvers.md, "Initial guess").
 guess:
   pilot: stabilized
-  pitch_change_deg: -10
+  nacelle_change_deg: -7
+  pitch_change_deg: -3
 controls:
   collective:   {lower_pct: 0, upper_pct: 100, rate_weight: 1.0}
   longitudinal: {lower_pct: -100, upper_pct: 100, rate_weight: 1.0}

@@ -44,9 +44,14 @@ final_time:
 # 86 %, nose raised to +5 deg from the trim): worst terminal row q(T_f) 4.7 deg/s, V_Z(T_f)
 # 4.25 m/s. Holding the trim controls: V_Z(T_f) 8.9 m/s, the attitude drifting (theta -8.4 deg),
 # and in the first 15 iterations from it the barrier parameter grew to 10^3.7.
+# DNAC: the nacelles tilted 10 deg forward (at the 7.5 deg/s conversion rate) and back over the
+# flare, the nose lowered only 2 deg (the nacelle's moment pitches it further while it tilts):
+# H(0) 42.02 m instead of 46.88 m, q(T_f) 4.06 deg/s (docs/maneuvers.md, "Initial guess"); from
+# the helicopter guess (nacelle at 90 deg) the solves never used the nacelle.
 guess:
   pilot: stabilized
-  pitch_change_deg: -8
+  nacelle_change_deg: -10
+  pitch_change_deg: -2
   flare_s: 3
   flare_NR_pct: 86
   flare_pitch_change_deg: 5
