@@ -57,7 +57,11 @@ path:
   # Rotor speed: 625 rpm overspeed limit (104 % of 601 rpm, TM X-62407 via ../shared/data/xv15.md);
   # the 85 % floor is our estimate (no published transient limit found).
   NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}
-  H_m: {lower: 0, samples_per_arc: 4}
+  # Not below the touchdown height (the terminal H) before T_f: with H >= 0 the hover RTO upper
+  # DNAC optimum sank to 2.54 m and climbed back to 3.5 m at 13.8 m/s, a fly-through, not a
+  # landing. The sample at T_f repeats the terminal row; the hover RTO lower solves with it
+  # (12.14 m, acceptable; docs/maneuvers.md).
+  H_m: {lower: 3.5, samples_per_arc: 4}
 discretization:
   arcs: 8
   knots_per_arc: 3

@@ -79,6 +79,10 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         ASSERT_NE(h, nullptr);
         EXPECT_EQ(h->lower, 3.5);
         EXPECT_EQ(h->upper, 3.5);
+        // Never below the touchdown height before T_f (with H >= 0 an optimum flew through it).
+        const ManeuverBound* hp = Find(m.path, "H_m");
+        ASSERT_NE(hp, nullptr);
+        EXPECT_EQ(hp->lower, h->lower);
         EXPECT_EQ(vz->lower, 0.0);
         EXPECT_EQ(vz->upper, 2.5);
         EXPECT_EQ(theta->lower, -1.0);
