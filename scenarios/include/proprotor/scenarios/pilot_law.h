@@ -5,8 +5,9 @@
 /// The pilot holds the rotor speed with the collective, the pitch and roll attitudes with the
 /// longitudinal and lateral sticks and the heading with the pedal; a nacelle control, if
 /// any, is moved open-loop to its start value plus nacelle_change_rad at no more than
-/// nacelle_rate_radps and back over the flare (along the same smooth step). It is a sampled linear law on an identified control-effectiveness
-/// matrix, no model knowledge beyond the flow map:
+/// nacelle_rate_radps and back over the flare (along the same smooth step). It is a sampled
+/// linear law on an identified control-effectiveness matrix, no model knowledge beyond the flow
+/// map:
 ///  1. Identification: from x0, the flight with the starting controls u0 held and the flights
 ///     with one channel stepped by `identification_step` (fraction of travel) are integrated over
 ///     identification_time_s; B(i, j) = (change of regulated rate i) / (step j x time) is the
