@@ -104,7 +104,7 @@ integrator:
   # Fixed-step RK4, 4 ms (14 deg of azimuth at 589 rpm) instead of CVODE: the arc map is then
   # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
   # 1-10 % noise in them). Error 4.7e-5 relative over a 1-s arc against CVODE at 1e-11 (2 ms:
-  # 3.0e-6); the hover RTO lower ends 3 mm from the 2-ms optimum at half the cost per iteration.
+  # 3.0e-6); the hover RTO lower ends 3 mm from the 2-ms result at half the cost per iteration.
   # For the M = 1 blades only (flap 12.8 Hz, lag 13.7 Hz: |lambda h| <= 0.35); M = 5 blades need
   # <= 1 ms or CVODE. docs/maneuvers.md "Derivatives".
   fixed_step_s: 0.004

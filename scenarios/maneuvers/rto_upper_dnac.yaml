@@ -46,8 +46,8 @@ final_time:
 # and in the first 15 iterations from it the barrier parameter grew to 10^3.7.
 # DNAC: the nacelles tilted 10 deg forward (at the 7.5 deg/s conversion rate) and back over the
 # flare, the nose lowered only 2 deg (the nacelle's moment pitches it further while it tilts):
-# H(0) 42.02 m instead of 46.88 m, q(T_f) 4.06 deg/s (docs/maneuvers.md, "Initial guess"); from
-# the helicopter guess (nacelle at 90 deg) the solves never used the nacelle.
+# H(0) 42.02 m instead of 46.88 m, q(T_f) 4.06 deg/s (docs/maneuvers.md, "Initial guess"); started
+# from a helicopter-mode point the rate-limited solve kept the nacelle within 88.7-90.5 deg.
 guess:
   pilot: stabilized
   nacelle_change_deg: -10
@@ -107,7 +107,7 @@ integrator:
   # Fixed-step RK4, 4 ms (14 deg of azimuth at 589 rpm) instead of CVODE: the arc map is then
   # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
   # 1-10 % noise in them). Error 4.7e-5 relative over a 1-s arc against CVODE at 1e-11 (2 ms:
-  # 3.0e-6); the hover RTO lower ends 3 mm from the 2-ms optimum at half the cost per iteration.
+  # 3.0e-6); the hover RTO lower ends 3 mm from the 2-ms result at half the cost per iteration.
   # For the M = 1 blades only (flap 12.8 Hz, lag 13.7 Hz: |lambda h| <= 0.35); M = 5 blades need
   # <= 1 ms or CVODE. docs/maneuvers.md "Derivatives".
   fixed_step_s: 0.004
