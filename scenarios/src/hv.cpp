@@ -218,6 +218,43 @@ class Sweep {
     return false;
   }
 
+  std::string PointDir(const std::string& maneuver, double v) const {
+    std::ostringstream tag;
+    tag << maneuver << '_' << v << "kt";
+    return dir_ + "/points/" + tag.str();
+  }
+
+  /// One solve of a point, written to out_dir; `result` empty when it threw.
+  struct Solved {
+    HvRow row;
+    std::optional<ManeuverResult> result;
+  };
+
+  Solved Solve(const multibody::VehicleConfig& vehicle, const Maneuver& m, const std::string& branch, bool dnac, double v,
+               const optim::SolveResult* guess, const std::string& out_dir) {
+    Solved s;
+    s.row.speed_kt = v;
+    s.row.branch = branch;
+    s.row.dnac = dnac;
+    s.row.maneuver = m.name;
+    try {
+      s.result = SolveManeuver(vehicle, m, guess, nullptr);
+      const ManeuverResult& r = *s.result;
+      WriteManeuverResult(out_dir, vehicle, m, r);
+      s.row.status = r.trim.converged ? optim::to_string(r.solve.status) : "trim_failed";
+      s.row.H0_m = r.initial_height_m;
+      s.row.Tf_s = r.solve.final_time;
+      s.row.iterations = r.solve.iterations;
+      s.row.wall_s = r.wall_time_s;
+    } catch (const std::exception& e) {
+      s.result.reset();
+      s.row.status = "error";
+      std::lock_guard<std::mutex> lock(mutex_);
+      out_ << "hv: " << out_dir << ": " << e.what() << '\n';
+    }
+    return s;
+  }
+
   void RunChain(const Chain& c) {
     const bool dnac = c.mode->name == "dnac";
     Maneuver m = LoadManeuver(c.file);
@@ -227,7 +264,7 @@ class Sweep {
     for (double v : s_.speeds_kt) {
       std::ostringstream tag;
       tag << m.name << '_' << v << "kt";
-      const std::string point_dir = dir_ + "/points/" + tag.str();
+      const std::string point_dir = PointDir(m.name, v);
       {
         std::lock_guard<std::mutex> lock(mutex_);
         if (InterruptFlag().load()) {
@@ -256,24 +293,44 @@ class Sweep {
         }
       }
       m.trim.speed_mps = v * kKnot;
-      HvRow row;
-      row.speed_kt = v;
-      row.branch = c.branch;
-      row.dnac = dnac;
-      row.maneuver = m.name;
-      try {
-        const ManeuverResult r = SolveManeuver(vehicle, m, previous ? &*previous : nullptr, nullptr);
-        WriteManeuverResult(point_dir, vehicle, m, r);
-        row.status = r.trim.converged ? optim::to_string(r.solve.status) : "trim_failed";
-        row.H0_m = r.initial_height_m;
-        row.Tf_s = r.solve.final_time;
-        row.iterations = r.solve.iterations;
-        row.wall_s = r.wall_time_s;
-        if (r.solve.success()) previous = r.solve;
-      } catch (const std::exception& e) {
-        row.status = "error";
-        out_ << "hv: " << tag.str() << ": " << e.what() << '\n';
+      Solved point = Solve(vehicle, m, c.branch, dnac, v, previous ? &*previous : nullptr, point_dir);
+      // The DNAC problem can hold the nacelles at the trim's angle, so its optimum is never worse
+      // than the helicopter mode's at the same speed; a DNAC point that ends worse than, or fails
+      // where, the finished helicopter point did ended in a worse local optimum (hover RTO lower:
+      // 11.48 m cold, 12.13 m from the helicopter point; docs/maneuvers.md). It is solved again
+      // from the helicopter solution and the better of the two kept (the row's iterations and
+      // wall_s are both solves'). "Worse" is by more than the constraint tolerance (1 cm in H).
+      if (dnac && !InterruptFlag().load()) {
+        std::string seed;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          const HvRow* h = Get(v, c.branch, false);
+          if (h && Finished(h->status) && (!Finished(point.row.status) || m.initial_height_sign * (point.row.H0_m - h->H0_m) > m.constraint_tolerance) &&
+              std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
+            seed = PointDir(h->maneuver, v) + "/solution.json";
+        }
+        if (!seed.empty()) {
+          {
+            std::lock_guard<std::mutex> lock(mutex_);
+            out_ << "hv: " << tag.str() << " " << point.row.status << " H0 " << point.row.H0_m
+                 << " m, not better than the helicopter mode: solved again from " << seed << '\n' << std::flush;
+          }
+          const optim::SolveResult h = ReadManeuverSolution(seed);
+          Solved again = Solve(vehicle, m, c.branch, dnac, v, &h, point_dir + "_from_helicopter");
+          const bool better = Finished(again.row.status) &&
+                              (!Finished(point.row.status) || m.initial_height_sign * (again.row.H0_m - point.row.H0_m) < 0);
+          const int iterations = point.row.iterations + again.row.iterations;
+          const double wall_s = point.row.wall_s + again.row.wall_s;
+          if (better) {
+            WriteManeuverResult(point_dir, vehicle, m, *again.result);
+            point = std::move(again);
+          }
+          point.row.iterations = iterations;
+          point.row.wall_s = wall_s;
+        }
       }
+      if (point.result && point.result->solve.success()) previous = point.result->solve;
+      HvRow row = point.row;
       std::lock_guard<std::mutex> lock(mutex_);
       --running_;
       ++done_;
