@@ -218,11 +218,13 @@ class Sweep {
     return false;
   }
 
-  std::string PointDir(const std::string& maneuver, double v) const {
+  static std::string Tag(const std::string& maneuver, double v) {
     std::ostringstream tag;
     tag << maneuver << '_' << v << "kt";
-    return dir_ + "/points/" + tag.str();
+    return tag.str();
   }
+
+  std::string PointDir(const std::string& maneuver, double v) const { return dir_ + "/points/" + Tag(maneuver, v); }
 
   /// One solve of a point, written to out_dir; `result` empty when it threw.
   struct Solved {
@@ -262,8 +264,7 @@ class Sweep {
     m.threads = threads_per_solve_;
     std::optional<optim::SolveResult> previous;
     for (double v : s_.speeds_kt) {
-      std::ostringstream tag;
-      tag << m.name << '_' << v << "kt";
+      const std::string tag = Tag(m.name, v);
       const std::string point_dir = PointDir(m.name, v);
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -289,7 +290,7 @@ class Sweep {
         if (done && (done->status == "time_limit" || done->status == "iteration_limit" || done->status == "interrupted") &&
             std::filesystem::exists(point_dir + "/solution.json")) {
           previous = ReadManeuverSolution(point_dir + "/solution.json");
-          out_ << "hv: " << tag.str() << " continues from its " << done->status << " point\n" << std::flush;
+          out_ << "hv: " << tag << " continues from its " << done->status << " point\n" << std::flush;
         }
       }
       m.trim.speed_mps = v * kKnot;
@@ -312,7 +313,7 @@ class Sweep {
         if (!seed.empty()) {
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            out_ << "hv: " << tag.str() << " " << point.row.status << " H0 " << point.row.H0_m
+            out_ << "hv: " << tag << " " << point.row.status << " H0 " << point.row.H0_m
                  << " m, not better than the helicopter mode: solved again from " << seed << '\n' << std::flush;
           }
           const optim::SolveResult h = ReadManeuverSolution(seed);
@@ -338,7 +339,7 @@ class Sweep {
       wall_sum_ += row.wall_s;
       Record(row, true);
       CombineUpper(*c.mode, v);
-      Progress(tag.str(), row);
+      Progress(tag, row);
     }
   }
 
