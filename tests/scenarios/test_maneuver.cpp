@@ -568,7 +568,6 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   EXPECT_TRUE(std::filesystem::exists(dir + "opt/solution.json"));
 }
 
-
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
 // branch, is solved again from the helicopter solution (DNAC can hold the nacelles at the trim's
 // angle, so the helicopter flight is feasible for it). Bookkeeping only: the helicopter point is a
@@ -607,17 +606,17 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   EXPECT_NE(second.find("not better than the helicopter mode: solved again from " + dir + "out/points/reduced_rto_0kt/solution.json"),
             std::string::npos)
       << second;
-  auto H0 = [&](const std::string& point) {
+  auto summary = [&](const std::string& point) {
     std::ifstream f(dir + "out/points/" + point + "/summary.json");
-    return nlohmann::json::parse(f).at("H0_m").get<double>();
+    return nlohmann::json::parse(f);
   };
-  EXPECT_NEAR(H0("reduced_rto_dnac_0kt_from_helicopter"), H0("reduced_rto_0kt"), 1e-9);
+  EXPECT_NEAR(summary("reduced_rto_dnac_0kt_from_helicopter").at("H0_m").get<double>(),
+              summary("reduced_rto_0kt").at("H0_m").get<double>(), 1e-9);
   // Neither DNAC solve finished, so the first is kept (its own H(0), the cold guess's).
-  EXPECT_NEAR(H0("reduced_rto_dnac_0kt"), nlohmann::json::parse(std::ifstream(dir + "out/points/reduced_rto_dnac_0kt/summary.json"))
-                                              .at("guess_H0_m")
-                                              .get<double>(),
-              1e-9);
+  const nlohmann::json kept = summary("reduced_rto_dnac_0kt");
+  EXPECT_NEAR(kept.at("H0_m").get<double>(), kept.at("guess_H0_m").get<double>(), 1e-9);
   EXPECT_NE(second.find("done 2/2, running 0, failed 1"), std::string::npos) << second;
 }
+
 }  // namespace
 }  // namespace proprotor::scenarios
