@@ -306,8 +306,10 @@ class Sweep {
         {
           std::lock_guard<std::mutex> lock(mutex_);
           const HvRow* h = Get(v, c.branch, false);
-          if (h && Finished(h->status) && (!Finished(point.row.status) || m.initial_height_sign * (point.row.H0_m - h->H0_m) > m.constraint_tolerance) &&
-              std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
+          const bool worse = h && Finished(h->status) &&
+                             (!Finished(point.row.status) ||
+                              m.initial_height_sign * (point.row.H0_m - h->H0_m) > m.constraint_tolerance);
+          if (worse && std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
             seed = PointDir(h->maneuver, v) + "/solution.json";
         }
         if (!seed.empty()) {
