@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -124,6 +125,8 @@ struct Chain {
   const HvMode* mode;
   std::string branch;
   std::string file;
+  enum State { kWaiting, kRunning, kEnded } state = kWaiting;
+  double reached_kt = -1;  // the highest speed recorded or skipped in this run
 };
 
 class Sweep {
@@ -160,6 +163,7 @@ class Sweep {
             std::lock_guard<std::mutex> lock(mutex_);
             if (next_chain_ >= chains_.size()) return;
             k = next_chain_++;
+            chains_[k].state = Chain::kRunning;
           }
           try {
             RunChain(chains_[k]);
@@ -168,6 +172,9 @@ class Sweep {
             ++failed_;
             out_ << "hv: " << chains_[k].file << ": " << e.what() << '\n' << std::flush;
           }
+          std::lock_guard<std::mutex> lock(mutex_);
+          chains_[k].state = Chain::kEnded;
+          changed_.notify_all();
         }
       });
     for (auto& t : workers) t.join();
@@ -179,6 +186,7 @@ class Sweep {
 
   void Record(const HvRow& r, bool append) {
     rows_[Key{r.speed_kt, r.branch, r.dnac}] = r;
+    changed_.notify_all();
     if (append) {
       std::ofstream f(csv_, std::ios::app);
       f << RowText(r) << '\n' << std::flush;
@@ -257,7 +265,7 @@ class Sweep {
     return s;
   }
 
-  void RunChain(const Chain& c) {
+  void RunChain(Chain& c) {
     const bool dnac = c.mode->name == "dnac";
     Maneuver m = LoadManeuver(c.file);
     const multibody::VehicleConfig vehicle = LoadVehicle(m.vehicle_file);
@@ -280,6 +288,8 @@ class Sweep {
         const HvRow* done = Get(v, c.branch, dnac);
         if (done && Finished(done->status)) {
           ++skipped_;
+          c.reached_kt = v;
+          changed_.notify_all();
           if (std::filesystem::exists(point_dir + "/solution.json")) previous = ReadManeuverSolution(point_dir + "/solution.json");
           continue;
         }
@@ -304,7 +314,17 @@ class Sweep {
       if (dnac && !InterruptFlag().load()) {
         std::string seed;
         {
-          std::lock_guard<std::mutex> lock(mutex_);
+          std::unique_lock<std::mutex> lock(mutex_);
+          // The helicopter chains come first, so one of this branch is running (or has ended)
+          // when this chain gets here; its point at v may not be finished yet with parallel chains.
+          const auto helicopter = std::find_if(chains_.begin(), chains_.end(), [&](const Chain& o) {
+            return o.mode->name != "dnac" && o.branch == c.branch;
+          });
+          auto pending = [&] { return helicopter->state == Chain::kRunning && helicopter->reached_kt < v; };
+          if (helicopter != chains_.end() && pending()) {
+            out_ << "hv: " << tag << " waits for the helicopter point at " << v << " kt\n" << std::flush;
+            changed_.wait(lock, [&] { return !pending(); });
+          }
           const HvRow* h = Get(v, c.branch, false);
           const bool worse = h && Finished(h->status) &&
                              (!Finished(point.row.status) ||
@@ -339,6 +359,7 @@ class Sweep {
       ++done_;
       if (!Finished(row.status)) ++failed_;
       wall_sum_ += row.wall_s;
+      c.reached_kt = v;
       Record(row, true);
       CombineUpper(*c.mode, v);
       Progress(tag, row);
@@ -361,6 +382,7 @@ class Sweep {
   std::vector<Chain> chains_;
   std::map<Key, HvRow> rows_;
   std::mutex mutex_;
+  std::condition_variable changed_;  // a row recorded or a chain ended
   size_t next_chain_ = 0;
   int threads_per_solve_ = 1;
   int total_ = 0, done_ = 0, skipped_ = 0, running_ = 0, failed_ = 0;

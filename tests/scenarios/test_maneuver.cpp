@@ -570,52 +570,41 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
 
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
 // branch, is solved again from the helicopter solution (DNAC can hold the nacelles at the trim's
-// angle, so the helicopter flight is feasible for it). Bookkeeping only: the helicopter point is a
-// 1-iteration solve that hv.csv is edited to call converged, the DNAC solves evaluate their
-// starting point only (0 iterations), so the second one's H(0) is the helicopter solution's.
+// angle, so the helicopter flight is feasible for it). The chains run side by side
+// (parallel_chains: 2): the helicopter point is the reduced RTO at T_f = 1 s, solved to
+// convergence, the DNAC solves evaluate their starting point only (0 iterations), so the DNAC
+// chain is done first and must wait for the helicopter point, and the second DNAC solve's H(0) is
+// the helicopter solution's.
 TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   const std::string dir = ::testing::TempDir() + "hv_dnac_seed/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(80, 1.0);
   std::string dnac = ReducedRtoYaml(0, 1.0);
   dnac.replace(dnac.find("name: reduced_rto"), 17, "name: reduced_rto_dnac");
   dnac.replace(dnac.find("controls:\n"), 10, "controls:\n  nacelle: {lower_deg: 60, upper_deg: 95, rate_weight: 1.0}\n");
   std::ofstream(dir + "reduced_rto_dnac.yaml") << dnac;
-  auto run = [&](const std::string& modes) {
-    std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0]\nparallel_chains: 1\nmodes: {" << modes << "}\n";
-    std::ostringstream out;
-    RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out);
-    return out.str();
-  };
-  const std::string first = run("helicopter: {rto_lower: reduced_rto.yaml}");
-  std::string csv;
-  {
-    std::ifstream f(dir + "out/hv.csv");
-    std::stringstream t;
-    t << f.rdbuf();
-    csv = t.str();
-  }
-  const size_t at = csv.find("0,lower,0,iteration_limit,");
-  ASSERT_NE(at, std::string::npos) << first << csv;
-  csv.replace(at, 26, "0,lower,0,converged,");
-  std::ofstream(dir + "out/hv.csv") << csv;
-  const std::string second =
-      run("helicopter: {rto_lower: reduced_rto.yaml}, dnac: {rto_lower: reduced_rto_dnac.yaml}");
-  EXPECT_NE(second.find("reduced_rto_dnac_0kt iteration_limit"), std::string::npos) << second;
-  EXPECT_NE(second.find("not better than the helicopter mode: solved again from " + dir + "out/points/reduced_rto_0kt/solution.json"),
-            std::string::npos)
-      << second;
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0]\nparallel_chains: 2\nmodes: {helicopter: {rto_lower: "
+                                    "reduced_rto.yaml}, dnac: {rto_lower: reduced_rto_dnac.yaml}}\n";
+  std::ostringstream log;
+  RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, log);
+  const std::string out = log.str();
   auto summary = [&](const std::string& point) {
     std::ifstream f(dir + "out/points/" + point + "/summary.json");
     return nlohmann::json::parse(f);
   };
-  EXPECT_NEAR(summary("reduced_rto_dnac_0kt_from_helicopter").at("H0_m").get<double>(),
-              summary("reduced_rto_0kt").at("H0_m").get<double>(), 1e-9);
+  const nlohmann::json helicopter = summary("reduced_rto_0kt");
+  ASSERT_EQ(helicopter.at("status"), "converged") << out;
+  EXPECT_NE(out.find("reduced_rto_dnac_0kt waits for the helicopter point at 0 kt"), std::string::npos) << out;
+  EXPECT_NE(out.find("not better than the helicopter mode: solved again from " + dir + "out/points/reduced_rto_0kt/solution.json"),
+            std::string::npos)
+      << out;
+  EXPECT_NEAR(summary("reduced_rto_dnac_0kt_from_helicopter").at("H0_m").get<double>(), helicopter.at("H0_m").get<double>(),
+              1e-9);
   // Neither DNAC solve finished, so the first is kept (its own H(0), the cold guess's).
   const nlohmann::json kept = summary("reduced_rto_dnac_0kt");
   EXPECT_NEAR(kept.at("H0_m").get<double>(), kept.at("guess_H0_m").get<double>(), 1e-9);
-  EXPECT_NE(second.find("done 2/2, running 0, failed 1"), std::string::npos) << second;
+  EXPECT_NE(out.find("done 2/2, running 0, failed 1"), std::string::npos) << out;
 }
 
 }  // namespace
