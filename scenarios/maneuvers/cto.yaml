@@ -70,7 +70,7 @@ terminal:                   # paper: p = q = r = 0, -10 <= VZ <= -0.5 m/s, -10 <
 path:
   # Rotor speed as in rto_lower.yaml; H >= 35 ft = 10.67 m along the whole maneuver (eq. 22).
   NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}
-  # 8 samples per arc, as theta below: with 4 the hover CTO's lowest point, at 15.04 s, was
+  # 8 samples per arc: with 4 the hover CTO's lowest point, at 15.04 s, was
   # 0.017 m under the bound between two samples (tolerance 0.01 m).
   H_m: {lower: 10.668, samples_per_arc: 8}
   # Pitch attitude within +-10 deg along the whole maneuver (our values): the paper's RTO upper
@@ -78,10 +78,11 @@ path:
   # gives no values; +-10 deg is its CTO terminal window. Without it the helicopter mode noses
   # down to -13.7 deg (RTO upper) and -13.0 deg (CTO) and tilting the nacelles adds nothing
   # (docs/maneuvers.md, comparison table).
-  # 8 samples per arc: the nose rides its -10 deg bound for seconds, and with 4 it dipped below
-  # it between two samples in the CSV by 0.037 deg (hover RTO upper, 1-s arcs) and 0.38 deg
-  # (hover CTO, 1.5-s arcs); tolerance 0.01 deg.
-  theta_deg: {lower: -10, upper: 10, samples_per_arc: 8}
+  # 16 samples per arc: the helicopter-mode nose rides its -10 deg bound for 11 s, and between
+  # two samples it dipped below it in the CSV by 0.38 deg with 4 samples and 0.055 deg with 8
+  # (hover CTO, 1.56-s arcs, where it first reaches the bound); with 16 every bound is met in
+  # the CSV (tolerance 0.01 deg; docs/maneuvers.md). The samples cost rows, not integrations.
+  theta_deg: {lower: -10, upper: 10, samples_per_arc: 16}
 discretization:
   arcs: 10
   knots_per_arc: 3
