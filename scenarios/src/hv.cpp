@@ -125,7 +125,7 @@ struct Chain {
   const HvMode* mode;
   std::string branch;
   std::string file;
-  enum State { kWaiting, kRunning, kEnded } state = kWaiting;
+  enum State { kNotStarted, kRunning, kEnded } state = kNotStarted;
   double reached_kt = -1;  // the highest speed recorded or skipped in this run
 };
 
@@ -382,7 +382,7 @@ class Sweep {
   std::vector<Chain> chains_;
   std::map<Key, HvRow> rows_;
   std::mutex mutex_;
-  std::condition_variable changed_;  // a row recorded or a chain ended
+  std::condition_variable changed_;  // a row recorded, a point skipped or a chain ended
   size_t next_chain_ = 0;
   int threads_per_solve_ = 1;
   int total_ = 0, done_ = 0, skipped_ = 0, running_ = 0, failed_ = 0;
