@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -88,12 +89,36 @@ double seconds_since(Clock::time_point t0) {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// Ipopt 3.11 with MUMPS 4 (Debian's build) is not thread-safe: MUMPS keeps Fortran module state, and
+// two solves on two threads (the H-V sweep's parallel chains) corrupted the heap (coin-or/Ipopt#733;
+// Ipopt guards MUMPS itself only since 3.14). So a solve holds this lock while Ipopt runs, and its
+// callbacks release it while they evaluate the transcription: Ipopt's own work (the KKT
+// factorizations, a few ms per iteration) is serialized, the flow-map integrations run in parallel.
+std::mutex& IpoptMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Releases a held lock for its lifetime (a callback's own work) and takes it back.
+class Unlocked {
+ public:
+  explicit Unlocked(std::unique_lock<std::mutex>* lock) : lock_(lock) { lock_->unlock(); }
+  ~Unlocked() { lock_->lock(); }
+  Unlocked(const Unlocked&) = delete;
+  Unlocked& operator=(const Unlocked&) = delete;
+
+ private:
+  std::unique_lock<std::mutex>* lock_;
+};
+
 // TNLP over a ShootingTranscription. Flow-map failures are returned to Ipopt as evaluation
 // errors (it then shortens the step); exceptions never cross into Ipopt.
 class ShootingNlp : public Ipopt::TNLP {
  public:
-  ShootingNlp(ShootingTranscription* tr, Eigen::VectorXd z0, const SolverOptions& options)
-      : tr_(tr), z0_(std::move(z0)), options_(options), start_(Clock::now()) {
+  // ipopt_lock: the held IpoptMutex() lock, released while the transcription is evaluated.
+  ShootingNlp(ShootingTranscription* tr, Eigen::VectorXd z0, const SolverOptions& options,
+              std::unique_lock<std::mutex>* ipopt_lock)
+      : tr_(tr), z0_(std::move(z0)), options_(options), start_(Clock::now()), ipopt_lock_(ipopt_lock) {
     tr_->variable_bounds(&xl_, &xu_);
     tr_->constraint_bounds(&gl_, &gu_);
   }
@@ -342,6 +367,7 @@ class ShootingNlp : public Ipopt::TNLP {
   }
   template <class F>
   bool guarded(F&& f) {
+    const Unlocked unlocked(ipopt_lock_);
     bool ok = false;
     try {
       ok = f();
@@ -367,6 +393,7 @@ class ShootingNlp : public Ipopt::TNLP {
   Eigen::VectorXd z0_;
   const SolverOptions& options_;
   Clock::time_point start_;
+  std::unique_lock<std::mutex>* ipopt_lock_;
   Eigen::VectorXd xl_, xu_, gl_, gu_, g_, grad_, jac_, jac_z_;
   std::unique_ptr<DenseQuasiNewton> bfgs_;          // kDenseBfgs, kDenseSr1 only, made at the first eval_h
   std::unique_ptr<BlockBfgs> block_bfgs_;           // kBlockBfgs only, made at the first eval_h
@@ -503,6 +530,7 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   }
   result.wall_seconds.setup = seconds_since(t_start);
 
+  std::unique_lock<std::mutex> ipopt_lock(IpoptMutex());  // released by the callbacks; see IpoptMutex
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto opt = app->Options();
   opt->SetStringValue("sb", "yes");
@@ -554,7 +582,7 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
                                   "' = " + std::to_string(kv.second));
 
   Ipopt::ApplicationReturnStatus st = app->Initialize();
-  Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp(&tr, z0, options);
+  Ipopt::SmartPtr<ShootingNlp> nlp = new ShootingNlp(&tr, z0, options, &ipopt_lock);
   const auto t_ipopt = Clock::now();
   if (st == Ipopt::Solve_Succeeded) {
     try {
@@ -567,6 +595,8 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     result.message = "Ipopt initialization failed (invalid option?)";
   }
   const double ipopt_seconds = seconds_since(t_ipopt);
+  app = nullptr;  // Ipopt's and MUMPS's clean-up, still under the lock
+  ipopt_lock.unlock();
 
   const EvaluationCounters cnt = tr.counters();
   result.iterations = nlp->iterations_;

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "proprotor/optim/example_problems.h"
 #include "proprotor/optim/solver.h"
@@ -314,6 +316,38 @@ TEST(Solver, StopRequestEndsWithTheLastIterate) {
   const SolveResult cont = solve(p.ocp, *p.flow, w, guess_from(r));
   ASSERT_TRUE(cont.success()) << cont.brief_report();
   EXPECT_NEAR(cont.objective, examples::brachistochrone_reference_time(2.0, 2.0, 9.81), 1e-3 * cont.objective);
+}
+
+}  // namespace
+}  // namespace proprotor::optim
+
+namespace proprotor::optim {
+namespace {
+
+// Solves on several threads at once (the H-V sweep's parallel chains). Ipopt 3.11's linear solver,
+// MUMPS 4, is not thread-safe (coin-or/Ipopt#733: Ipopt guards it only since 3.14): without
+// solve()'s lock two simultaneous solves corrupted the heap ("malloc(): corrupted top size", the
+// XV-15 lower-branch sweep at parallel_chains 2, 2026-12-24). Many short solves make the
+// simultaneous MUMPS calls frequent; each thread must reach the single-threaded optimum.
+TEST(Solver, SimultaneousSolvesOnSeveralThreads) {
+  const double reference = examples::brachistochrone_reference_time(2.0, 2.0, 9.81);
+  constexpr int kThreads = 4, kSolvesPerThread = 6;
+  std::vector<std::thread> threads;
+  std::vector<std::vector<double>> objectives(kThreads);
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([t, &objectives] {
+      for (int i = 0; i < kSolvesPerThread; ++i) {
+        auto p = examples::brachistochrone(4, 4, 25);
+        SolverOptions o;
+        o.method = (i % 2 == 0) ? ShootingMethod::kMultiple : ShootingMethod::kSingleMultiple;
+        o.derivatives.num_threads = 1;
+        const SolveResult r = solve(p.ocp, *p.flow, o);
+        objectives[static_cast<size_t>(t)].push_back(r.success() ? r.objective : -1.0);
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (const auto& list : objectives)
+    for (double J : list) EXPECT_NEAR(J, reference, 1e-3 * reference);
 }
 
 }  // namespace
