@@ -162,6 +162,8 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
 
 /// Solve the problem. Invalid problems or options are rejected before solving
 /// (@throws std::invalid_argument naming the inconsistency); every failure after that is a status.
+/// Several threads may solve at once (each with its own flow map): Ipopt's own work runs on one
+/// thread at a time (Ipopt 3.11's MUMPS is not thread-safe), the evaluations in parallel.
 SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
                   const SolverOptions& options, const InitialGuess& guess = {});
 
