@@ -43,6 +43,8 @@ std::string SolverOptions::validate() const {
   if (print_level < 0 || print_level > 12) return "print_level must be in [0, 12]";
   if (limited_memory_max_history < 1) return "limited_memory_max_history must be >= 1";
   if (trajectory_samples_per_arc < 1) return "trajectory_samples_per_arc must be >= 1";
+  if (!(std::isfinite(trajectory_sample_interval) && trajectory_sample_interval >= 0))
+    return "trajectory_sample_interval must be finite and >= 0";
   if (hessian == HessianApproximation::kBlockBfgs && method == ShootingMethod::kSingle)
     return "the block-wise BFGS (hessian kBlockBfgs) needs DMS or DSMS: for DSS every coupling between arcs runs "
            "through the carried states, outside its blocks";
@@ -671,7 +673,8 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     result.node_states = tr.node_states();
     result.initial_state = result.node_states.col(0);
     try {
-      if (!tr.trajectory(z, options.trajectory_samples_per_arc, &result.trajectory))
+      if (!tr.trajectory(z, options.trajectory_samples_per_arc, &result.trajectory,
+                         options.trajectory_sample_interval))
         result.trajectory = Trajectory{};
     } catch (const std::exception&) {
       result.trajectory = Trajectory{};

@@ -1040,10 +1040,12 @@ bool ShootingTranscription::jacobian(const Eigen::VectorXd& z, Eigen::VectorXd* 
 }
 
 bool ShootingTranscription::trajectory(const Eigen::VectorXd& z, int samples_per_arc,
-                                       Trajectory* out) {
+                                       Trajectory* out, double max_interval) {
   Impl& m = *impl_;
   if (samples_per_arc < 1)
     throw std::invalid_argument("trajectory: samples_per_arc must be >= 1");
+  if (!(std::isfinite(max_interval) && max_interval >= 0))
+    throw std::invalid_argument("trajectory: max_interval must be finite and >= 0");
   if (!evaluate(z, nullptr, nullptr)) return false;
   double T;
   Eigen::VectorXd x0;
@@ -1054,7 +1056,10 @@ bool ShootingTranscription::trajectory(const Eigen::VectorXd& z, int samples_per
   int nt = 0;
   for (int k = 0; k < m.N; ++k) {
     std::vector<double>& taus = arc_taus[static_cast<size_t>(k)];
-    taus = Impl::path_taus(m.arcs[k].tau0, m.arcs[k].tau1, samples_per_arc, k == 0);
+    int n = samples_per_arc;
+    if (max_interval > 0)
+      n = std::max(n, static_cast<int>(std::ceil((m.arcs[k].tau1 - m.arcs[k].tau0) * T / max_interval * (1.0 - 1e-12))));
+    taus = Impl::path_taus(m.arcs[k].tau0, m.arcs[k].tau1, n, k == 0);
     if (k == m.N - 1)
       for (const auto& bc : m.problem.boundary_constraints)
         for (double t : terminal_mean_taus(bc)) taus.push_back(t);

@@ -121,6 +121,7 @@ Maneuver LoadManeuver(const std::string& path) {
   const std::string vehicle = root.String("vehicle");
   m.vehicle_file = ResolveRelativeTo(path, vehicle);
   ReadAtmosphere(root, &m.aircraft);
+  m.sample_interval_s = root.NumberOr("sample_interval_s", m.sample_interval_s, Bounds::OpenClosed(0, 1), "s");
   if (root.Has("gross_weight_lb"))
     m.gross_mass_kg = root.Number("gross_weight_lb", Bounds::Closed(100, 200000), "lb") * kPoundForce / kGravity_mps2;
   {
@@ -523,6 +524,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.tolerance = m.tolerance;
   so.constraint_tolerance = m.constraint_tolerance;
   so.max_wall_time_in_seconds = m.max_wall_time_s;
+  so.trajectory_sample_interval = m.sample_interval_s;
   so.stop_requested = &InterruptFlag();  // Ctrl-C / SIGTERM when the CLI installed its handler
   so.hessian = m.hessian;
   // Stop at the gradients' noise floor: feasible and the objective no longer moving.

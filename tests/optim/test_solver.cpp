@@ -220,6 +220,19 @@ TEST(Solver, ResultCarriesTrajectoriesAndCounts) {
   EXPECT_GT(r.jacobian_evaluations, 0);
   EXPECT_GT(r.wall_seconds.total, 0.0);
   EXPECT_EQ(r.num_gluing_constraints, 3 * 3);
+  {
+    // A longest sample interval (maneuver.csv's sample_interval_s): 5 samples per arc would be
+    // T_f / 20 apart; 1/2.9 of that gives ceil(14.5) = 15 per arc, no two samples farther apart.
+    SolverOptions dense = o;
+    dense.trajectory_sample_interval = r.final_time / 20 / 2.9;
+    const SolveResult d = solve(p.ocp, *p.flow, dense);
+    ASSERT_TRUE(d.success());
+    ASSERT_EQ(d.trajectory.time.size(), 4 * 15 + 1);
+    for (int j = 1; j < d.trajectory.time.size(); ++j)
+      EXPECT_LE(d.trajectory.time(j) - d.trajectory.time(j - 1), dense.trajectory_sample_interval * (1 + 1e-9));
+    dense.trajectory_sample_interval = -1;
+    EXPECT_THROW(solve(p.ocp, *p.flow, dense), std::invalid_argument);
+  }
   // Stationarity at the returned point: zero at the optimum (Ipopt's tol 1e-8 on the scaled
   // NLP), and far from it after 3 iterations, where it names a variable.
   ASSERT_EQ(r.lagrangian_gradient.size(), r.num_variables);

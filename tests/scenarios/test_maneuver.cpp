@@ -207,6 +207,9 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   expect_error("flare.yaml", base + controls + "guess: {pilot: stabilized, flare_s: 6}\n", "flare_s");  // > T_f guess 5 s
   expect_error("law_key.yaml", base + controls + "guess: {pilot: stabilized, pitch_deg: 3}\n", "pitch_deg");
   expect_error("unknown_key.yaml", base + controls + "arc: 3\n", "arc");
+  expect_error("sample_interval.yaml", base + controls + "sample_interval_s: 0\n", "sample_interval_s");
+  std::ofstream(dir + "sample_interval.yaml") << base + controls + "sample_interval_s: 0.05\n";
+  EXPECT_EQ(LoadManeuver(dir + "sample_interval.yaml").sample_interval_s, 0.05);
   expect_error("unknown_quantity.yaml", base + controls + "terminal: {H_ft: {value: 3}}\n", "H_ft");
   expect_error("unknown_control.yaml", base + "controls: {throttle: {lower_pct: 0, upper_pct: 1, rate_weight: 1}}\n",
                "throttle");
@@ -347,6 +350,11 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
   const auto& NR = csv.at("NR_pct");
   const double tol = m.constraint_tolerance;
   EXPECT_NEAR(csv.at("time_s").back(), 3.0, 1e-9);
+  // Rows at most sample_interval_s apart (0.01 s by default, as for `simulate`), so that the
+  // bounds above are checked between the solver's samples too.
+  ASSERT_EQ(m.sample_interval_s, 0.01);
+  for (size_t j = 1; j < csv.at("time_s").size(); ++j)
+    ASSERT_LE(csv.at("time_s")[j] - csv.at("time_s")[j - 1], m.sample_interval_s + 1e-9) << "row " << j;
   EXPECT_NEAR(H.back(), 3.5, tol);
   EXPECT_GE(VZ.back(), 0.0 - tol);
   EXPECT_LE(VZ.back(), 2.5 + tol);

@@ -47,6 +47,9 @@ struct SolverOptions {
   std::map<std::string, int> ipopt_integer_options;
   std::map<std::string, double> ipopt_numeric_options;
   int trajectory_samples_per_arc = 10;   ///< density of SolveResult::trajectory
+  /// > 0: also no more than this time (the problem's unit) between SolveResult::trajectory's
+  /// samples: an arc of duration d gets max(trajectory_samples_per_arc, ceil(d / interval)).
+  double trajectory_sample_interval = 0.0;
   /// Multipliers for an Ipopt warm start (warm_start_init_point), from a previous SolveResult of
   /// the same method and problem; empty = cold start.
   Eigen::VectorXd warm_start_constraint_multipliers;

@@ -163,10 +163,11 @@ class ShootingTranscription {
   const std::string& message() const;
 
   /// Trajectory at z: each arc is integrated from its start state as in the transcription
-  /// (glued components from the node variables), samples_per_arc + 1 points per arc, and on
-  /// the last arc also the sample times of the terminal means (BoundaryConstraint::mean_samples).
+  /// (glued components from the node variables), samples_per_arc + 1 points per arc (more where
+  /// max_interval > 0 asks for it: ceil(arc duration / max_interval)), and on the last arc also
+  /// the sample times of the terminal means (BoundaryConstraint::mean_samples).
   /// @return false with message() on a flow-map failure.
-  bool trajectory(const Eigen::VectorXd& z, int samples_per_arc, Trajectory* trajectory);
+  bool trajectory(const Eigen::VectorXd& z, int samples_per_arc, Trajectory* trajectory, double max_interval = 0.0);
   /// State at each arc boundary as seen by the transcription: column i < N is the start state of
   /// arc i, column N the integrated end state. n_x x (N+1). Valid after evaluate(z).
   Eigen::MatrixXd node_states() const;

@@ -95,6 +95,9 @@ struct Maneuver {
   /// objective changes by less than this (relative; Ipopt acceptable_obj_change_tol).
   double acceptable_objective_change = 1e-3;
   int threads = 0;                     ///< 0 = hardware concurrency
+  /// `sample_interval_s`: the longest time between two rows of maneuver.csv, s (as for
+  /// `simulate`; equal spacing within each arc, 10 rows per arc at least).
+  double sample_interval_s = 0.01;
   /// `solver.hessian`: limited_memory (Ipopt's L-BFGS), bfgs (dense damped BFGS), sr1 (dense SR1)
   /// or block_bfgs (one damped BFGS block per arc); optim/bfgs.h.
   optim::HessianApproximation hessian = optim::HessianApproximation::kLimitedMemory;
