@@ -381,11 +381,25 @@ void ShootingTranscription::Impl::build() {
     r.name = std::string(initial ? "initial(" : "final(") + bc.quantity + ")";
     rows.push_back(std::move(r));
   }
+  // A path sample at t = 0 or T_f is implied by a boundary row on the same quantity there whose
+  // bounds lie within the path's (the RTO files bound H and theta at T_f both ways): as a second
+  // row with the same gradient it would make the constraint Jacobian rank-deficient and split
+  // one multiplier between two rows. It is not a row; the other samples keep their names.
+  auto implied = [&](const PathConstraint& pc, double t) {
+    for (const auto& bc : problem.boundary_constraints) {
+      const double at = bc.point == BoundaryPoint::kInitial ? 0.0 : 1.0;
+      if (bc.quantity == pc.quantity && terminal_mean_taus(bc).empty() && std::abs(t - at) <= 1e-13 &&
+          bc.lower >= pc.lower && bc.upper <= pc.upper)
+        return true;
+    }
+    return false;
+  };
   for (size_t p = 0; p < problem.path_constraints.size(); ++p) {
     const auto& pc = problem.path_constraints[p];
     for (int k = 0; k < N; ++k) {
       auto ts = path_taus(arcs[k].tau0, arcs[k].tau1, pc.samples_per_arc, k == 0);
       for (size_t j = 0; j < ts.size(); ++j) {
+        if (implied(pc, ts[j])) continue;
         Row r;
         double typ = quantity_row(pc.quantity, k, ts[j], &r);
         r.lower = pc.lower;

@@ -77,7 +77,7 @@ path:
   NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}
   # Not below the touchdown height (the terminal H) before T_f: with H >= 0 the hover RTO upper
   # DNAC optimum sank to 2.54 m and climbed back to 3.5 m at 13.8 m/s, a fly-through, not a
-  # landing. The sample at T_f repeats the terminal row; the hover RTO lower solves with it
+  # landing. The sample at T_f is the terminal row's (not a second row); the hover RTO lower solves with it
   # (12.14 m, acceptable; docs/maneuvers.md).
   H_m: {lower: 3.5, samples_per_arc: 4}
   # Pitch attitude within +-10 deg along the whole maneuver (our values): the paper's RTO upper

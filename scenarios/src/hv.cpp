@@ -335,8 +335,9 @@ class Sweep {
         if (!seed.empty()) {
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            out_ << "hv: " << tag << " " << point.row.status << " H0 " << point.row.H0_m
-                 << " m, not better than the helicopter mode: solved again from " << seed << '\n' << std::flush;
+            out_ << std::fixed << std::setprecision(2) << "hv: " << tag << " " << point.row.status << " H0 "
+                 << point.row.H0_m << " m, not better than the helicopter mode: solved again from " << seed << '\n'
+                 << std::defaultfloat << std::setprecision(6) << std::flush;
           }
           const optim::SolveResult h = ReadManeuverSolution(seed);
           Solved again = Solve(vehicle, m, c.branch, dnac, v, &h, point_dir + "_from_helicopter");
@@ -373,7 +374,7 @@ class Sweep {
     out_ << std::fixed << std::setprecision(1) << "hv: " << tag << ' ' << row.status << " H0 " << row.H0_m << " m ("
          << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", failed "
          << failed_ << ", about " << std::setprecision(0) << left * per_point / parallel / 60 << " min left\n"
-         << std::defaultfloat << std::flush;
+         << std::defaultfloat << std::setprecision(6) << std::flush;  // the stream's defaults for the next line
   }
 
   const HvSweep& s_;

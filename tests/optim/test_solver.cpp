@@ -174,6 +174,25 @@ TEST(Solver, WarmStartCarriesPathMultipliersOnlyAtTheSameSamples) {
   }
 }
 
+// Bryson-Denham bounds x <= l along the path and x(1) = 0 at the end: the path sample at T_f is
+// implied by the terminal row (0 within (-inf, l]) and is not a second row with the same gradient.
+// 3 arcs x 2 samples + the start = 7 samples, 6 rows. (Validation.BrysonDenham solves it so, to
+// Bryson & Ho's optimum.)
+TEST(Solver, PathSampleImpliedByATerminalRowIsNotARow) {
+  auto p = examples::bryson_denham(1.0 / 9.0, 3, 3, 2, 10);
+  ShootingTranscription tr(p.ocp, *p.flow, ShootingMethod::kMultiple, TranscriptionOptions{});
+  std::vector<std::string> path;
+  for (int i = 0; i < tr.num_constraints(); ++i)
+    if (tr.constraint_name(i).rfind("path(", 0) == 0) path.push_back(tr.constraint_name(i));
+  ASSERT_EQ(path.size(), 6u);
+  EXPECT_EQ(path.front(), "path(x)@arc0.s0");
+  EXPECT_EQ(path.back(), "path(x)@arc2.s0");  // arc2.s1, at T_f, is the terminal row's
+  // Not implied: a terminal bound wider than the path's keeps the sample at T_f.
+  p.ocp.boundary_constraints[0].upper = 1.0;
+  ShootingTranscription wider(p.ocp, *p.flow, ShootingMethod::kMultiple, TranscriptionOptions{});
+  EXPECT_EQ(wider.num_constraints(), tr.num_constraints() + 1);
+}
+
 // Ipopt's restoration phase asks the Hessian callback for the constraints' curvature alone
 // (obj_factor 0, its own multipliers), and the dense quasi-Newton matrices then hand back their
 // matrix without taking a pair. This exercises that path (a solve started in the restoration

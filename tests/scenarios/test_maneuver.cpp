@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <fstream>
 #include <string>
@@ -607,6 +608,10 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   EXPECT_NE(out.find("reduced_rto_dnac_0kt waits for the helicopter point at 0 kt"), std::string::npos) << out;
   EXPECT_NE(out.find("not better than the helicopter mode: solved again from " + dir + "out/points/reduced_rto_0kt/solution.json"),
             std::string::npos)
+      << out;
+  // Its H(0) in metres to 2 decimals, after a progress line (whose 0-decimal estimate once left
+  // the stream printing "1e+01").
+  EXPECT_TRUE(std::regex_search(out, std::regex("reduced_rto_dnac_0kt [a-z_]+ H0 [0-9]+\\.[0-9]{2} m, not better")))
       << out;
   EXPECT_NEAR(summary("reduced_rto_dnac_0kt_from_helicopter").at("H0_m").get<double>(), helicopter.at("H0_m").get<double>(),
               1e-9);

@@ -86,7 +86,9 @@ std::vector<double> terminal_mean_taus(const BoundaryConstraint& c);
 
 /// lower <= q(t) <= upper on a named quantity at samples_per_arc points per arc, equally spaced
 /// in time: tau_k + j (tau_{k+1} - tau_k)/samples_per_arc, j = 1..samples_per_arc (j = 0 too on
-/// the first arc), so every arc end is sampled once.
+/// the first arc), so every arc end is sampled once. A sample at t = 0 or T_f that a point
+/// BoundaryConstraint on the same quantity holds within these bounds is implied by it and is not
+/// a row (two rows with one gradient would make the Jacobian rank-deficient).
 struct PathConstraint {
   std::string quantity;
   double lower = -kInfinity;
