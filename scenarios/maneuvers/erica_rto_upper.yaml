@@ -68,10 +68,11 @@ path:
   # gives no values; +-10 deg is its CTO terminal window. Without it the helicopter mode noses
   # down to -13.7 deg (RTO upper) and -13.0 deg (CTO) and tilting the nacelles adds nothing
   # (docs/maneuvers.md, comparison table).
-  # 8 samples per arc: the nose rides its -10 deg bound for seconds, and with 4 it dipped below
-  # it between two samples in the CSV by 0.037 deg (hover RTO upper, 1-s arcs) and 0.38 deg
-  # (hover CTO, 1.5-s arcs); tolerance 0.01 deg.
-  theta_deg: {lower: -10, upper: 10, samples_per_arc: 8}
+  # 16 samples per arc: the nose rides its -10 deg bound for seconds; between two samples it
+  # dipped below it in the CSV by 0.037 deg with 4 (hover RTO upper, 1-s arcs), and with 8 it
+  # rose 0.012 deg over +10 deg before touchdown; with 16 the hover RTO upper stopped acceptable
+  # with every bound met in the CSV (tolerance 0.01 deg; docs/maneuvers.md).
+  theta_deg: {lower: -10, upper: 10, samples_per_arc: 16}
 discretization:
   arcs: 10
   knots_per_arc: 3

@@ -59,10 +59,10 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(b->lower, 0.0);
         EXPECT_EQ(b->upper, 0.0);
       }
-      // The nose rides the path attitude bound for seconds: 8 samples per arc on the RTO's 1-s
-      // arcs, 16 on the CTO's 1.5-s arcs (file comments).
+      // The nose rides the path attitude bound for seconds: 16 samples per arc on the RTO upper's
+      // 1-s arcs and the CTO's 1.5-s arcs (file comments).
       if (const ManeuverBound* pt = Find(m.path, "theta_deg")) {
-        EXPECT_EQ(pt->samples_per_arc, base == "cto" ? 16 : 8);
+        EXPECT_EQ(pt->samples_per_arc, 16);
       }
       const ManeuverBound* vz = Find(m.terminal, "VZ_mps");
       const ManeuverBound* theta = Find(m.terminal, "theta_deg");
