@@ -56,6 +56,12 @@ path:
   # landing. The sample at T_f is the terminal row's (not a second row); the hover RTO lower solves with it
   # (12.14 m, acceptable; docs/maneuvers.md).
   H_m: {lower: 3.5, samples_per_arc: 4}
+  # Pitch attitude within +-10 deg along the whole maneuver, as the RTO upper and CTO files (our
+  # values; the paper's figure 5 draws attitude bounds for this branch but gives none). Without it
+  # the 10-kt point dived to -30 deg, reached 17.5 m/s and landed running at 16.4 m/s from 32.5 m
+  # (time limit; hover: 12.14 m), a fly-away, not a rejected take-off; the hover optimum stays
+  # within -0.3..2.3 deg, so the bound leaves it as it is. 16 samples per arc (rto_upper.yaml).
+  theta_deg: {lower: -10, upper: 10, samples_per_arc: 16}
 discretization:
   arcs: 8
   knots_per_arc: 3

@@ -60,7 +60,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(b->upper, 0.0);
       }
       // The nose rides the path attitude bound for seconds: 16 samples per arc on the RTO upper's
-      // 1-s arcs and the CTO's 1.5-s arcs (file comments).
+      // 1-s arcs and the CTO's 1.5-s arcs, and so on every file (file comments).
       if (const ManeuverBound* pt = Find(m.path, "theta_deg")) {
         EXPECT_EQ(pt->samples_per_arc, 16);
       }
@@ -91,16 +91,13 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(theta->upper, 10.0);
       }
       EXPECT_NE(Find(m.path, "NR_pct"), nullptr);
-      // The upper branch and the fly-away keep the attitude within +-10 deg (file comment: the
-      // paper's RTO upper "reaches its lower bound" mid-maneuver; +-10 deg is its CTO window).
+      // Every maneuver keeps the attitude within +-10 deg (file comments: the paper's RTO upper
+      // "reaches its lower bound" mid-maneuver, its figure 5 draws bounds for the lower branch;
+      // +-10 deg is its CTO window; without it the 10-kt RTO lower dived to -30 deg).
       const ManeuverBound* theta_path = Find(m.path, "theta_deg");
-      if (base == "rto_lower") {
-        EXPECT_EQ(theta_path, nullptr);
-      } else {
-        ASSERT_NE(theta_path, nullptr);
-        EXPECT_EQ(theta_path->lower, -10.0);
-        EXPECT_EQ(theta_path->upper, 10.0);
-      }
+      ASSERT_NE(theta_path, nullptr);
+      EXPECT_EQ(theta_path->lower, -10.0);
+      EXPECT_EQ(theta_path->upper, 10.0);
       // The terminal rates (and the CTO's rotor speed) are means over the last revolution.
       for (const ManeuverBound& b : m.terminal) {
         const bool mean = b.quantity == "p_degps" || b.quantity == "q_degps" || b.quantity == "r_degps" ||
