@@ -81,6 +81,10 @@ struct HvRow {
 const char* kHeader = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s";
 
 bool Finished(const std::string& status) { return status == "converged" || status == "acceptable"; }
+/// Stopped by a limit or by hand: a rerun continues the point from its own solution.json.
+bool Resumable(const std::string& status) {
+  return status == "time_limit" || status == "iteration_limit" || status == "interrupted";
+}
 
 std::string RowText(const HvRow& r) {
   std::ostringstream s;
@@ -178,7 +182,7 @@ class Sweep {
         }
       });
     for (auto& t : workers) t.join();
-    return failed_ > 0 ? 1 : 0;
+    return failed_ + stopped_ > 0 ? 1 : 0;  // the diagram is incomplete
   }
 
  private:
@@ -297,8 +301,7 @@ class Sweep {
         // A point stopped by its time or iteration limit or interrupted continues from where it
         // stopped (its own solution.json, multipliers and BFGS matrix included), not from the
         // neighbour again.
-        if (done && (done->status == "time_limit" || done->status == "iteration_limit" || done->status == "interrupted") &&
-            std::filesystem::exists(point_dir + "/solution.json")) {
+        if (done && Resumable(done->status) && std::filesystem::exists(point_dir + "/solution.json")) {
           previous = ReadManeuverSolution(point_dir + "/solution.json");
           out_ << "hv: " << tag << " continues from its " << done->status << " point\n" << std::flush;
         }
@@ -358,7 +361,8 @@ class Sweep {
       std::lock_guard<std::mutex> lock(mutex_);
       --running_;
       ++done_;
-      if (!Finished(row.status)) ++failed_;
+      if (Resumable(row.status)) ++stopped_;
+      else if (!Finished(row.status)) ++failed_;
       wall_sum_ += row.wall_s;
       c.reached_kt = v;
       Record(row, true);
@@ -372,8 +376,8 @@ class Sweep {
     const double per_point = done_ > 0 ? wall_sum_ / done_ : 0.0;
     const int parallel = std::max(1, std::min<int>(s_.parallel_chains, static_cast<int>(chains_.size())));
     out_ << std::fixed << std::setprecision(1) << "hv: " << tag << ' ' << row.status << " H0 " << row.H0_m << " m ("
-         << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", failed "
-         << failed_ << ", about " << std::setprecision(0) << left * per_point / parallel / 60 << " min left\n"
+         << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", stopped "
+         << stopped_ << " (a rerun continues them), failed " << failed_ << ", about " << std::setprecision(0) << left * per_point / parallel / 60 << " min left\n"
          << std::defaultfloat << std::setprecision(6) << std::flush;  // the stream's defaults for the next line
   }
 
@@ -386,7 +390,7 @@ class Sweep {
   std::condition_variable changed_;  // a row recorded, a point skipped or a chain ended
   size_t next_chain_ = 0;
   int threads_per_solve_ = 1;
-  int total_ = 0, done_ = 0, skipped_ = 0, running_ = 0, failed_ = 0;
+  int total_ = 0, done_ = 0, skipped_ = 0, running_ = 0, stopped_ = 0, failed_ = 0;
   double wall_sum_ = 0;
 };
 

@@ -555,7 +555,7 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   for (const char* p : {"reduced_rto_0kt", "reduced_rto_10kt"})
     for (const char* f : {"summary.json", "solution.json", "maneuver.csv"})
       EXPECT_TRUE(std::filesystem::exists(dir + "out/points/" + p + "/" + f)) << p << "/" << f;
-  EXPECT_NE(first.find("done 2/2, running 0, failed 2"), std::string::npos) << first;
+  EXPECT_NE(first.find("done 2/2, running 0, stopped 2 (a rerun continues them), failed 0"), std::string::npos) << first;
   const std::string second = run();
   EXPECT_NE(second.find("reduced_rto_0kt continues from its iteration_limit point"), std::string::npos) << second;
   EXPECT_NE(second.find("reduced_rto_10kt continues from its iteration_limit point"), std::string::npos) << second;
@@ -615,7 +615,7 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   // Neither DNAC solve finished, so the first is kept (its own H(0), the cold guess's).
   const nlohmann::json kept = summary("reduced_rto_dnac_0kt");
   EXPECT_NEAR(kept.at("H0_m").get<double>(), kept.at("guess_H0_m").get<double>(), 1e-9);
-  EXPECT_NE(out.find("done 2/2, running 0, failed 1"), std::string::npos) << out;
+  EXPECT_NE(out.find("done 2/2, running 0, stopped 1 (a rerun continues them), failed 0"), std::string::npos) << out;
 }
 
 }  // namespace
