@@ -2,6 +2,7 @@
 #include "proprotor/scenarios/maneuver.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -67,6 +68,7 @@ std::vector<ManeuverBound> ReadBounds(const yaml::MapReader& m, bool path) {
       if (!(b.Has("lower") || b.Has("upper"))) b.FailHere("expected 'value', or 'lower' and/or 'upper' (" + unit + ")");
       if (mb.lower > mb.upper) b.Fail("upper", "expected upper >= lower");
     }
+    if (path && b.Has("from_initial")) mb.from_initial = b.Bool("from_initial");
     if (path && b.Has("samples_per_arc"))
       mb.samples_per_arc = static_cast<int>(b.Integer("samples_per_arc", Bounds::Closed(1, 100), ""));
     if (!path && b.Has("mean_revolutions")) mb.mean_revolutions = b.Number("mean_revolutions", Bounds::Closed(0, 4), "rev");
@@ -253,12 +255,35 @@ double TypicalOf(const std::string& quantity) {
 
 }  // namespace
 
+bool ShiftGuessToTrim(const Eigen::VectorXd& x0, const std::vector<std::string>& names, int iz,
+                      const Eigen::VectorXd& u0, const std::vector<double>& node_tau, optim::InitialGuess* g) {
+  if (g->initial_state.size() != x0.size()) return false;
+  Eigen::VectorXd dx = x0 - g->initial_state;
+  dx[iz] = 0.0;  // H(0) is free: the previous optimum's is the guess
+  if ((dx.array().abs() <= 1e-9 * (1.0 + x0.array().abs())).all()) return false;
+  g->initial_state += dx;
+  if (g->knot_values.cols() > 0 && g->knot_values.rows() == u0.size())
+    g->knot_values.colwise() += u0 - g->knot_values.col(0);
+  if (g->node_states.rows() == x0.size() && g->node_states.cols() == static_cast<Eigen::Index>(node_tau.size())) {
+    const std::array<std::pair<const char*, const char*>, 3> axes{
+        {{"fuselage.x_E", "fuselage.vx_E"}, {"fuselage.y_E", "fuselage.vy_E"}, {"fuselage.z_E", "fuselage.vz_E"}}};
+    for (Eigen::Index i = 0; i < g->node_states.cols(); ++i) {
+      g->node_states.col(i) += dx;
+      const double t = node_tau[static_cast<size_t>(i)] * g->final_time;  // s, the previous T_f
+      for (const auto& [position, velocity] : axes)
+        g->node_states(StateIndex(names, position), i) += dx[StateIndex(names, velocity)] * t;
+    }
+  }
+  return true;
+}
+
 ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const Maneuver& m,
                              const optim::SolveResult* previous, std::ostream* log) {
   const auto wall0 = std::chrono::steady_clock::now();
   multibody::VehicleConfig vehicle = file_vehicle;
   if (m.gross_mass_kg > 0) vehicle.aircraft.total.mass_kg = m.gross_mass_kg;
   ManeuverResult res;
+  res.path = m.path;  // from_initial resolved once the trim is known
   auto say = [&](const std::string& s) {
     if (log) *log << s << '\n' << std::flush;
   };
@@ -295,6 +320,16 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   Eigen::VectorXd x0 = FreeFlightState(aircraft, res.trim);
   flow.ToFlowState(x0);
   const int iz = StateIndex(names, "fuselage.z_E");
+  // Path bounds relative to the value at t = 0: the outputs of the trim state and controls.
+  if (std::any_of(m.path.begin(), m.path.end(), [](const ManeuverBound& b) { return b.from_initial; })) {
+    const Eigen::VectorXd y0 = flow.CalcOutputs(0.0, FreeFlightState(aircraft, res.trim), res.trim.pilot);
+    const std::vector<std::string> outputs = flow.output_names();
+    for (ManeuverBound& b : res.path) {
+      const auto j = std::find(outputs.begin(), outputs.end(), b.quantity);
+      if (j == outputs.end()) throw std::logic_error("maneuver: no output " + b.quantity);
+      b = b.Resolved(y0[j - outputs.begin()]);
+    }
+  }
 
   // 3. The optimal control problem.
   optim::OptimalControlProblem p;
@@ -407,7 +442,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     }
     p.boundary_constraints.push_back(bc);
   }
-  for (const ManeuverBound& b : m.path)
+  for (const ManeuverBound& b : res.path)
     p.path_constraints.push_back({b.quantity, b.lower, b.upper, b.samples_per_arc, TypicalOf(b.quantity)});
   p.objective_typical = 10.0;
 
@@ -416,6 +451,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   // maneuver prescribes one), else its lowest point is at the path constraint's lowest height (the
   // CTO's 35 ft); without either, the file's H(0) guess.
   optim::InitialGuess guess;
+  bool other_trim = false;  // the previous solution is of another initial state
   if (previous != nullptr) {
     guess = optim::guess_from(*previous);
     // A helicopter-mode solution warm-starts the DNAC variant with the nacelle held at its trim
@@ -426,6 +462,18 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       guess.knot_values.row(nu - 1).setConstant(p.controls.back().guess);
       say("guess: the previous solution has no nacelle control; nacelle held at the trim's");
     }
+    Eigen::VectorXd u0(nu);
+    for (Eigen::Index j = 0; j < nu; ++j) u0[j] = p.controls[static_cast<size_t>(j)].guess;
+    std::vector<double> node_tau(static_cast<size_t>(p.num_arcs) + 1);
+    for (int i = 0; i <= p.num_arcs; ++i) node_tau[static_cast<size_t>(i)] = static_cast<double>(i) / p.num_arcs;
+    other_trim = ShiftGuessToTrim(x0, names, iz, u0, node_tau, &guess);
+    if (other_trim) {
+      std::ostringstream s;
+      s << "guess: the previous solution starts from another trim (forward speed "
+        << previous->initial_state[StateIndex(names, "fuselage.vx_E")] << " m/s, here " << x0[StateIndex(names, "fuselage.vx_E")]
+        << " m/s): controls and node states shifted by the trims' difference";
+      say(s.str());
+    }
   } else {
     guess.final_time = m.final_time_guess_s;
     Eigen::VectorXd x = x0;
@@ -434,7 +482,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     bool terminal_height = false;
     for (const ManeuverBound& b : m.terminal)
       if (b.quantity == "H_m") it = &b, terminal_height = true;
-    for (const ManeuverBound& b : m.path)
+    for (const ManeuverBound& b : res.path)
       if (it == nullptr && b.quantity == "H_m" && std::isfinite(b.lower)) it = &b;
     const double target = it == nullptr                                     ? 0.0
                           : std::isfinite(it->lower) && std::isfinite(it->upper) ? 0.5 * (it->lower + it->upper)
@@ -536,9 +584,15 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   so.print_level = log != nullptr ? 5 : 0;
   // A previous solution on the same grid also hands over Ipopt's multipliers and the BFGS matrix,
   // matched by name (so also to the DNAC variant, whose nacelle rows start from zero).
-  if (previous != nullptr) {
+  // From another trim they are not carried: Ipopt's warm start with them begins at mu 1e-6 with
+  // the variables pushed 1e-9 from their bounds, a start for the same problem near its optimum,
+  // not for a neighbour whose active bounds differ (docs/maneuvers.md, the 10-kt sweep points).
+  if (previous != nullptr && !other_trim) {
     say("guess: previous solution; " + optim::carry_warm_start(*previous, p, flow, &so));
     so.primal_warm_start = so.warm_start_constraint_multipliers.size() == 0;
+  } else if (previous != nullptr) {
+    say("guess: previous solution of another trim; its multipliers and BFGS matrix not carried");
+    so.primal_warm_start = true;
   }
   {
     std::ostringstream s;
@@ -568,7 +622,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         }
       }
     };
-    for (const ManeuverBound& b : m.path) check(b, 0);
+    for (const ManeuverBound& b : res.path) check(b, 0);
     for (size_t i = 0; i < m.terminal.size(); ++i) {
       const ManeuverBound& b = m.terminal[i];
       const std::vector<double> taus = optim::terminal_mean_taus(p.boundary_constraints[first_terminal + i]);
@@ -716,7 +770,7 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
     return nlohmann::json::array({std::isfinite(lo) ? nlohmann::json(lo) : nlohmann::json(nullptr),
                                   std::isfinite(hi) ? nlohmann::json(hi) : nlohmann::json(nullptr)});
   };
-  for (const ManeuverBound& b : m.path) bounds[b.quantity]["path"] = pair(b.lower, b.upper);
+  for (const ManeuverBound& b : r.path) bounds[b.quantity]["path"] = pair(b.lower, b.upper);
   for (const ManeuverBound& b : m.terminal) bounds[b.quantity]["terminal"] = pair(b.lower, b.upper);
   std::ofstream(dir + "/plot_bounds.json") << bounds.dump(2) << '\n';
   written.push_back(dir + "/plot_bounds.json");

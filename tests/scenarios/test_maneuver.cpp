@@ -90,6 +90,17 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(theta->lower, -1.0);
         EXPECT_EQ(theta->upper, 10.0);
       }
+      // The lower branch lands without gaining ground speed (1 kt above the trim's at most): without
+      // it the 10-kt maximization crossed the avoid region to the upper branch's dive (file comment).
+      const ManeuverBound* u = Find(m.path, "U_mps");
+      if (base == "rto_lower") {
+        ASSERT_NE(u, nullptr);
+        EXPECT_TRUE(u->from_initial);
+        EXPECT_EQ(u->upper, 0.5);
+        EXPECT_FALSE(std::isfinite(u->lower));
+      } else {
+        EXPECT_EQ(u, nullptr);
+      }
       EXPECT_NE(Find(m.path, "NR_pct"), nullptr);
       // Every maneuver keeps the attitude within +-10 deg (file comments: the paper's RTO upper
       // "reaches its lower bound" mid-maneuver, its figure 5 draws bounds for the lower branch;
@@ -129,6 +140,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ((*eb)[i].upper, (*xb)[i].upper);
         EXPECT_EQ((*eb)[i].mean_revolutions, (*xb)[i].mean_revolutions);
         EXPECT_EQ((*eb)[i].samples_per_arc, (*xb)[i].samples_per_arc);
+        EXPECT_EQ((*eb)[i].from_initial, (*xb)[i].from_initial);
       }
     }
   }
@@ -178,6 +190,13 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   EXPECT_EQ(LoadManeuver(dir + "mean.yaml").terminal.at(0).mean_revolutions, 1.5);
   expect_error("mean_path.yaml", base + controls + "path: {q_degps: {lower: -1, upper: 1, mean_revolutions: 1}}\n",
                "mean_revolutions");
+  // Relative path bounds (offsets from the value at t = 0) on the path only.
+  std::ofstream(dir + "rel.yaml") << base + controls + "path: {U_mps: {upper: 0.5, from_initial: true}}\n";
+  EXPECT_TRUE(LoadManeuver(dir + "rel.yaml").path.at(0).from_initial);
+  EXPECT_NEAR(LoadManeuver(dir + "rel.yaml").path.at(0).Resolved(5.0).upper, 5.5, 1e-15);
+  expect_error("rel_terminal.yaml", base + controls + "terminal: {U_mps: {upper: 0.5, from_initial: true}}\n",
+               "from_initial");
+  expect_error("rel_value.yaml", base + controls + "path: {U_mps: {upper: 0.5, from_initial: 1.5}}\n", "from_initial");
   expect_error("mean_range.yaml", base + controls + "terminal: {q_degps: {value: 0, mean_revolutions: 9}}\n",
                "mean_revolutions");
   expect_error("glued.yaml", base + controls + "discretization: {arcs: 2, knots_per_arc: 2, glued_rotor_speed: mast}\n",
@@ -294,11 +313,61 @@ std::string ReducedRtoYaml(int max_iterations, double final_time_s = 3) {
        "terminal:\n  H_m: {value: 3.5}\n  VZ_mps: {lower: 0, upper: 2.5}\n"
        "  NR_pct: {lower: 50, upper: 110, mean_revolutions: 1}\n"  // inactive; exercises a terminal mean
        "path:\n  NR_pct: {lower: 85, upper: 104, samples_per_arc: 4}\n"
+       "  U_mps: {upper: 0.5, from_initial: true}\n"  // inactive; resolved at each speed (HvSweepRun)
        "discretization: {arcs: 2, knots_per_arc: 2, method: dsms}\n"
        "solver: {max_iterations: "
     << max_iterations << ", tolerance: 1.0e-6, constraint_tolerance: 1.0e-3}\n"
        "integrator: {fixed_step_s: 0.004, fd_relative_step: 1.0e-6, fd_state_relative_step: 1.0e-6}\n";
   return y.str();
+}
+
+// A previous solution at another speed (the H-V sweep's neighbour) is moved to the new trim:
+// knots by the trims' control difference, node states by the initial states' difference, node
+// positions by the velocity difference times the node's time (t = tau T_f of the previous
+// solution); H(0) stays the previous optimum's. From its own trim it is left untouched.
+TEST(ManeuverGuess, ASolutionFromAnotherTrimIsShiftedToIt) {
+  const std::vector<std::string> names{"fuselage.x_E",  "fuselage.y_E",  "fuselage.z_E",      "fuselage.vx_E",
+                                       "fuselage.vy_E", "fuselage.vz_E", "right.shaft.speed"};
+  optim::InitialGuess previous;
+  previous.final_time = 4.0;  // s
+  previous.initial_state.resize(7);
+  previous.initial_state << 0.0, 0.0, -12.0, 0.0, 0.0, 0.0, 62.0;  // hover trim, H(0) 12 m
+  previous.knot_values.resize(2, 3);
+  previous.knot_values << 0.45, 0.50, 0.40,  // collective: u(0) the hover trim's
+      0.10, 0.00, -0.20;                    // longitudinal
+  previous.node_states.resize(7, 3);        // 2 arcs
+  previous.node_states.col(0) = previous.initial_state;
+  previous.node_states.col(1) << 1.0, 0.0, -8.0, 0.5, 0.0, 2.0, 58.0;
+  previous.node_states.col(2) << 1.5, 0.0, -3.5, 0.1, 0.0, 1.0, 55.0;
+  const std::vector<double> tau{0.0, 0.5, 1.0};
+  Eigen::VectorXd x0(7);
+  x0 << 0.0, 0.0, -15.0, 5.0, 0.0, 0.0, 62.5;  // 5 m/s trim; its z is the file's guess, not used
+  Eigen::VectorXd u0(2);
+  u0 << 0.47, 0.25;
+
+  optim::InitialGuess same = previous;
+  Eigen::VectorXd own = previous.initial_state;
+  own[2] = -15.0;  // only the free height differs: the same trim
+  EXPECT_FALSE(ShiftGuessToTrim(own, names, 2, u0, tau, &same));
+  EXPECT_EQ(same.knot_values, previous.knot_values);
+  EXPECT_EQ(same.node_states, previous.node_states);
+
+  optim::InitialGuess g = previous;
+  ASSERT_TRUE(ShiftGuessToTrim(x0, names, 2, u0, tau, &g));
+  EXPECT_DOUBLE_EQ(g.initial_state[2], -12.0);  // H(0) kept
+  EXPECT_DOUBLE_EQ(g.initial_state[3], 5.0);
+  EXPECT_DOUBLE_EQ(g.initial_state[6], 62.5);
+  for (Eigen::Index k = 0; k < 3; ++k) {
+    EXPECT_NEAR(g.knot_values(0, k), previous.knot_values(0, k) + 0.02, 1e-15);
+    EXPECT_NEAR(g.knot_values(1, k), previous.knot_values(1, k) + 0.15, 1e-15);
+  }
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const double t = tau[static_cast<size_t>(i)] * 4.0;
+    EXPECT_DOUBLE_EQ(g.node_states(0, i), previous.node_states(0, i) + 5.0 * t);  // x_E
+    EXPECT_DOUBLE_EQ(g.node_states(2, i), previous.node_states(2, i));            // z_E
+    EXPECT_DOUBLE_EQ(g.node_states(3, i), previous.node_states(3, i) + 5.0);      // vx_E
+    EXPECT_DOUBLE_EQ(g.node_states(6, i), previous.node_states(6, i) + 0.5);      // shaft speed
+  }
 }
 
 // A reduced rejected take-off, solved in CI (the full rto_lower / rto_upper / cto problems take
@@ -458,7 +527,7 @@ TEST(ManeuverValidation, ShippedHoverManeuversMeetEveryBoundInTheirCsv) {
         EXPECT_LE(v[i], b.upper + tol) << b.quantity << " at t = " << csv.at("time_s")[i] << " s";
       }
     };
-    for (const ManeuverBound& b : m.path) check(b, true);
+    for (const ManeuverBound& b : m.path) check(b.Resolved(csv.count(b.quantity) ? csv.at(b.quantity).front() : 0.0), true);
     // A terminal bound with mean_revolutions holds the mean of the CSV rows at the sample times
     // summary.json lists (the CSV has those rows); the others the last row.
     const std::vector<double>& time = csv.at("time_s");
@@ -556,6 +625,13 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
     for (const char* f : {"summary.json", "solution.json", "maneuver.csv"})
       EXPECT_TRUE(std::filesystem::exists(dir + "out/points/" + p + "/" + f)) << p << "/" << f;
   EXPECT_NE(first.find("done 2/2, running 0, stopped 2 (a rerun continues them), failed 0"), std::string::npos) << first;
+  // A from_initial path bound is resolved at each point's own trim: U(0) = 0 and 10 kt, plus 0.5 m/s.
+  for (const auto& [p, speed_kt] : {std::pair("reduced_rto_0kt", 0.0), std::pair("reduced_rto_10kt", 10.0)}) {
+    std::ifstream f(dir + "out/points/" + p + "/plot_bounds.json");
+    const nlohmann::json bounds = nlohmann::json::parse(f);
+    EXPECT_NEAR(bounds.at("U_mps").at("path").at(1).get<double>(), speed_kt * kKnot + 0.5, 1e-6) << p;
+    EXPECT_TRUE(bounds.at("U_mps").at("path").at(0).is_null()) << p;
+  }
   const std::string second = run();
   EXPECT_NE(second.find("reduced_rto_0kt continues from its iteration_limit point"), std::string::npos) << second;
   EXPECT_NE(second.find("reduced_rto_10kt continues from its iteration_limit point"), std::string::npos) << second;

@@ -40,6 +40,16 @@ struct ManeuverBound {
   double lower = -optim::kInfinity;
   double upper = optim::kInfinity;
   int samples_per_arc = 4;  ///< path constraints only
+  /// Path constraints only: lower and upper are offsets from the quantity's value at t = 0 (the
+  /// trim's, before the failure), e.g. "no faster over the ground than at the failure" on the RTO
+  /// lower branch.
+  bool from_initial = false;
+  /// This bound with from_initial resolved against the quantity's value at t = 0.
+  ManeuverBound Resolved(double initial_value) const {
+    ManeuverBound b = *this;
+    if (from_initial) b.lower += initial_value, b.upper += initial_value, b.from_initial = false;
+    return b;
+  }
   /// Terminal bounds only: > 0 bounds the mean over this many rotor revolutions (at the trim's
   /// rotor speed) ending at T_f, from kSamplesPerRevolution equally spaced samples per
   /// revolution (optim::BoundaryConstraint::mean_samples): the rigid-body value without the
@@ -140,12 +150,28 @@ struct ManeuverResult {
     double value = 0.0;
   };
   std::vector<TerminalMean> terminal_means;
+  /// The maneuver's path bounds with from_initial resolved (absolute values, the time history's units).
+  std::vector<ManeuverBound> path;
 };
 
 /// Solves the maneuver from its own trim; `previous` (same discretization) warm-starts it.
 /// Progress lines on `log` when not null.
 ManeuverResult SolveManeuver(const multibody::VehicleConfig& vehicle, const Maneuver& maneuver,
                              const optim::SolveResult* previous = nullptr, std::ostream* log = nullptr);
+
+/// Moves a previous solution's guess from its own initial state to x0 (a solution at another speed:
+/// the neighbouring point of an H-V sweep, or `--guess` with another `--speed-kt`). Left as it was,
+/// the guess starts the controls at the old trim (against the rows that hold u(0) at the new one)
+/// and keeps the old speed at every multiple-shooting node (a 5.1 m/s defect at each node from
+/// hover to 10 kt). Shifted: every knot by the trims' control difference, every node state by the
+/// initial states' difference, and the node positions by that velocity difference times the
+/// node's time, so each arc starts where the old arc started relative to the new trim. The free
+/// initial height is kept. Returns false (guess untouched) when the previous solution starts from
+/// x0 itself (the same point continued, or the DNAC re-solve from the helicopter point).
+/// `names` are the flow map's state names, `iz` the index of fuselage.z_E, `u0` the trim's controls
+/// (the problem's control order), `node_tau` the N+1 arc boundaries in tau.
+bool ShiftGuessToTrim(const Eigen::VectorXd& x0, const std::vector<std::string>& names, int iz,
+                      const Eigen::VectorXd& u0, const std::vector<double>& node_tau, optim::InitialGuess* guess);
 
 /// Writes summary.json, maneuver.csv (time history), solution.json (knots, nodes, T_f, x(0), for
 /// a warm start) and plot_bounds.json into `dir`; returns the paths.
