@@ -464,9 +464,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     }
     Eigen::VectorXd u0(nu);
     for (Eigen::Index j = 0; j < nu; ++j) u0[j] = p.controls[static_cast<size_t>(j)].guess;
-    std::vector<double> node_tau(static_cast<size_t>(p.num_arcs) + 1);
-    for (int i = 0; i <= p.num_arcs; ++i) node_tau[static_cast<size_t>(i)] = static_cast<double>(i) / p.num_arcs;
-    other_trim = ShiftGuessToTrim(x0, names, iz, u0, node_tau, &guess);
+    other_trim = ShiftGuessToTrim(x0, names, iz, u0, p.arc_grid(), &guess);
     if (other_trim) {
       std::ostringstream s;
       s << "guess: the previous solution starts from another trim (forward speed "
