@@ -317,12 +317,13 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
   VehicleFlowMap flow(vehicle, ao, res.trim.pilot, fo);
   const Aircraft& aircraft = flow.aircraft();
   const std::vector<std::string> names = flow.state_names();
-  Eigen::VectorXd x0 = FreeFlightState(aircraft, res.trim);
+  const Eigen::VectorXd x_trim = FreeFlightState(aircraft, res.trim);  // model coordinates
+  Eigen::VectorXd x0 = x_trim;
   flow.ToFlowState(x0);
   const int iz = StateIndex(names, "fuselage.z_E");
   // Path bounds relative to the value at t = 0: the outputs of the trim state and controls.
   if (std::any_of(m.path.begin(), m.path.end(), [](const ManeuverBound& b) { return b.from_initial; })) {
-    const Eigen::VectorXd y0 = flow.CalcOutputs(0.0, FreeFlightState(aircraft, res.trim), res.trim.pilot);
+    const Eigen::VectorXd y0 = flow.CalcOutputs(0.0, x_trim, res.trim.pilot);
     const std::vector<std::string> outputs = flow.output_names();
     for (ManeuverBound& b : res.path) {
       const auto j = std::find(outputs.begin(), outputs.end(), b.quantity);
