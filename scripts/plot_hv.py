@@ -6,8 +6,10 @@
 Draws, against the initial forward speed (kt), the lower branch (branch "lower") and the upper
 branch (branch "upper": the higher of RTO upper and CTO) as H(0) in m and ft, helicopter mode
 solid and DNAC dashed, through the converged points; points stopped by their time or iteration
-limit or interrupted (not converged, their H(0) not the branch's) as hollow markers. The avoid region between
-the converged branches is shaded. The speed axis spans every row of the file.
+limit or interrupted (not converged, their H(0) not the branch's) as hollow markers. Converged points
+that end on their file's H(0) or T_f bound (column on_bound) are the box's, not the branch's: drawn as
+triangles (pointing up on the lower branch: it is at or above), outside the curves. The avoid region
+between the converged branches is shaded. The speed axis spans every row of the file.
 Errors (missing file, bad header) -> message on stderr, exit 2.
 """
 import argparse
@@ -45,9 +47,10 @@ def main():
     for dnac, style, label in (("0", "-", "helicopter mode"), ("1", "--", "DNAC")):
         curves = {}
         for branch in ("lower", "upper"):
-            def points(statuses):
+            def points(statuses, on_bound=False):
                 return sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
-                              if r["branch"] == branch and r["dnac"] == dnac and r["status"] in statuses)
+                              if r["branch"] == branch and r["dnac"] == dnac and r["status"] in statuses
+                              and bool(r.get("on_bound") or "") == on_bound)
             pts = points(("converged", "acceptable"))
             if pts:
                 curves[branch] = pts
@@ -57,6 +60,11 @@ def main():
             if open_pts:
                 ax.plot([p[0] for p in open_pts], [p[1] for p in open_pts], linestyle="none", marker="o",
                         mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (stopped early)")
+            box_pts = points(("converged", "acceptable"), on_bound=True)
+            if box_pts:
+                ax.plot([p[0] for p in box_pts], [p[1] for p in box_pts], linestyle="none",
+                        marker="^" if branch == "lower" else "v", color=colors[branch],
+                        label=f"{branch}, {label}: on the file's H(0)/T_f bound (a limit)")
         if "lower" in curves and "upper" in curves:
             lo, up = dict(curves["lower"]), dict(curves["upper"])
             v = sorted(set(lo) & set(up))

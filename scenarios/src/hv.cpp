@@ -76,9 +76,14 @@ struct HvRow {
   double Tf_s = NAN;
   int iterations = 0;
   double wall_s = 0;
+  /// BoxBoundsReached, ';'-separated: a lower-branch H0 on H0_max or Tf_max is a height the
+  /// branch is at or above, not the branch.
+  std::string on_bound;
 };
 
-const char* kHeader = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s";
+const char* kHeader = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound";
+/// The header before on_bound (2026-12-24): such files are read and rewritten with the new one.
+const char* kHeaderWithoutBound = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s";
 
 bool Finished(const std::string& status) { return status == "converged" || status == "acceptable"; }
 /// Stopped by a limit or by hand: a rerun continues the point from its own solution.json.
@@ -89,22 +94,28 @@ bool Resumable(const std::string& status) {
 std::string RowText(const HvRow& r) {
   std::ostringstream s;
   s << std::setprecision(10) << r.speed_kt << ',' << r.branch << ',' << (r.dnac ? 1 : 0) << ',' << r.status << ','
-    << r.H0_m << ',' << r.maneuver << ',' << r.Tf_s << ',' << r.iterations << ',' << r.wall_s;
+    << r.H0_m << ',' << r.maneuver << ',' << r.Tf_s << ',' << r.iterations << ',' << r.wall_s << ',' << r.on_bound;
   return s.str();
 }
 
-std::vector<HvRow> ReadRows(const std::string& path) {
+/// The rows of an hv.csv; `old_header` set when it has the header without on_bound.
+std::vector<HvRow> ReadRows(const std::string& path, bool* old_header) {
   std::vector<HvRow> rows;
   std::ifstream f(path);
   std::string line;
+  *old_header = false;
   if (!std::getline(f, line)) return rows;
-  if (line != kHeader) throw std::runtime_error("hv: " + path + " has another header than '" + kHeader + "'; move it away");
+  *old_header = line == kHeaderWithoutBound;
+  if (line != kHeader && !*old_header)
+    throw std::runtime_error("hv: " + path + " has another header than '" + kHeader + "'; move it away");
+  const size_t columns = *old_header ? 9 : 10;
   while (std::getline(f, line)) {
     std::stringstream ss(line);
     std::vector<std::string> c;
     std::string item;
     while (std::getline(ss, item, ',')) c.push_back(item);
-    if (c.size() != 9) continue;  // a line cut by an interruption
+    if (!line.empty() && line.back() == ',') c.emplace_back();  // getline drops an empty last field
+    if (c.size() != columns) continue;  // a line cut by an interruption
     HvRow r;
     try {
       r.speed_kt = std::stod(c[0]);
@@ -116,6 +127,7 @@ std::vector<HvRow> ReadRows(const std::string& path) {
       r.Tf_s = std::stod(c[6]);
       r.iterations = std::stoi(c[7]);
       r.wall_s = std::stod(c[8]);
+      if (columns == 10) r.on_bound = c[9];
     } catch (const std::exception&) {
       continue;
     }
@@ -137,9 +149,15 @@ class Sweep {
  public:
   Sweep(const HvSweep& s, std::string dir, std::ostream& out) : s_(s), dir_(std::move(dir)), out_(out) {
     csv_ = dir_ + "/hv.csv";
-    for (const HvRow& r : ReadRows(csv_)) Record(r, false);
+    bool old_header = false;
+    const std::vector<HvRow> previous = ReadRows(csv_, &old_header);
+    for (const HvRow& r : previous) Record(r, false);
     const bool fresh = !std::filesystem::exists(csv_) || std::filesystem::file_size(csv_) == 0;
-    if (fresh) std::ofstream(csv_) << kHeader << '\n';
+    if (fresh || old_header) {
+      std::ofstream f(csv_);
+      f << kHeader << '\n';
+      for (const HvRow& r : previous) f << RowText(r) << '\n';
+    }
     for (const HvMode& m : s_.modes) {
       if (!m.rto_lower.empty()) chains_.push_back({&m, "lower", m.rto_lower});
       if (!m.rto_upper.empty()) chains_.push_back({&m, "upper_rto", m.rto_upper});
@@ -260,6 +278,7 @@ class Sweep {
       s.row.Tf_s = r.solve.final_time;
       s.row.iterations = r.solve.iterations;
       s.row.wall_s = r.wall_time_s;
+      for (const std::string& b : r.on_bound) s.row.on_bound += (s.row.on_bound.empty() ? "" : ";") + b;
     } catch (const std::exception& e) {
       s.result.reset();
       s.row.status = "error";
@@ -375,8 +394,8 @@ class Sweep {
     const int left = std::max(0, total_ - done_ - skipped_);
     const double per_point = done_ > 0 ? wall_sum_ / done_ : 0.0;
     const int parallel = std::max(1, std::min<int>(s_.parallel_chains, static_cast<int>(chains_.size())));
-    out_ << std::fixed << std::setprecision(1) << "hv: " << tag << ' ' << row.status << " H0 " << row.H0_m << " m ("
-         << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", stopped "
+    out_ << std::fixed << std::setprecision(1) << "hv: " << tag << ' ' << row.status << " H0 " << row.H0_m << " m"
+         << (row.on_bound.empty() ? "" : " on the file's " + row.on_bound + " bound") << " (" << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", stopped "
          << stopped_ << " (a rerun continues them), failed " << failed_ << ", about " << std::setprecision(0) << left * per_point / parallel / 60 << " min left\n"
          << std::defaultfloat << std::setprecision(6) << std::flush;  // the stream's defaults for the next line
   }

@@ -646,8 +646,21 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       res.terminal_means.push_back(tm);
     }
   }
+  res.on_bound = BoxBoundsReached(m, res.initial_height_m, res.solve.final_time);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
+}
+
+std::vector<std::string> BoxBoundsReached(const Maneuver& m, double H0_m, double Tf_s) {
+  const double tol = m.constraint_tolerance;
+  std::vector<std::string> on;
+  if (H0_m >= m.initial_height_upper_m - tol) on.push_back("H0_max");
+  if (H0_m <= m.initial_height_lower_m + tol) on.push_back("H0_min");
+  if (m.final_time_upper_s > m.final_time_lower_s) {
+    if (Tf_s >= m.final_time_upper_s - tol) on.push_back("Tf_max");
+    if (Tf_s <= m.final_time_lower_s + tol) on.push_back("Tf_min");
+  }
+  return on;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -728,6 +741,7 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
       {"history_violation", r.history_violation},
       {"terminal_means", TerminalMeansJson(r)},
       {"worst_constraint", r.worst_constraint},
+      {"on_bound", r.on_bound},
       {"iterations", s.iterations},
       {"flowmap_evals", s.flowmap_evaluations},
       {"flowmap_failures", s.flowmap_failures},
@@ -838,6 +852,8 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   if (std::isfinite(r.solve.dual_infeasibility))
     out << ", dual infeasibility " << r.solve.dual_infeasibility << " (scaled, " << r.solve.worst_dual_variable << ")";
   out << '\n';
+  for (const std::string& b : r.on_bound)
+    out << "on the file's " << b << " bound: this H0 is the box's, not the maneuver's (a wider bound may move it)\n";
   for (const auto& p : WriteManeuverResult(dir, vehicle, m, r)) out << "wrote " << p << '\n';
   if (!(a.options.count("plots") && a.options.at("plots") == "0") && r.rows.rows() > 1) {
     if (RunPlotScript("plot_simulation.py", {dir + "/maneuver.csv", dir, "--title", m.name, "--bounds",

@@ -321,6 +321,26 @@ std::string ReducedRtoYaml(int max_iterations, double final_time_s = 3) {
   return y.str();
 }
 
+// An optimum on the file's own bound of the free H(0) or T_f is named (summary.json and hv.csv
+// "on_bound"): there the box, not the flight, sets H(0). Within the constraint tolerance (1 cm,
+// 0.01 s); a fixed final time is not a bound reached.
+TEST(ManeuverBoxBounds, TheFreeBoundsASolutionEndsOnAreNamed) {
+  Maneuver m;
+  m.constraint_tolerance = 0.01;
+  m.initial_height_lower_m = 3.5;
+  m.initial_height_upper_m = 60;
+  m.final_time_lower_s = 1.5;
+  m.final_time_upper_s = 15;
+  using V = std::vector<std::string>;
+  EXPECT_EQ(BoxBoundsReached(m, 16.4, 5.56), V{});
+  EXPECT_EQ(BoxBoundsReached(m, 59.995, 8.9), V{"H0_max"});
+  EXPECT_EQ(BoxBoundsReached(m, 47.0, 14.995), V{"Tf_max"});
+  EXPECT_EQ(BoxBoundsReached(m, 3.5, 1.5), (V{"H0_min", "Tf_min"}));
+  EXPECT_EQ(BoxBoundsReached(m, 59.98, 14.98), V{});  // 2 cm and 0.02 s inside
+  m.final_time_lower_s = m.final_time_upper_s = 3;      // T_f fixed (the reduced RTO)
+  EXPECT_EQ(BoxBoundsReached(m, 10.8, 3), V{});
+}
+
 // A previous solution at another speed (the H-V sweep's neighbour) is moved to the new trim:
 // knots by the trims' control difference, node states by the initial states' difference, node
 // positions by the velocity difference times the node's time (t = tau T_f of the previous
@@ -618,9 +638,10 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   const std::string first = run();
   std::vector<std::string> r = rows();
   ASSERT_EQ(r.size(), 3u) << first;
-  EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s");
+  EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound");
   EXPECT_EQ(r[1].rfind("0,lower,0,iteration_limit,", 0), 0u) << r[1];
   EXPECT_EQ(r[2].rfind("10,lower,0,iteration_limit,", 0), 0u) << r[2];
+  EXPECT_EQ(r[2].back(), ',') << r[2];  // T_f fixed, H(0) inside its box: on_bound empty
   for (const char* p : {"reduced_rto_0kt", "reduced_rto_10kt"})
     for (const char* f : {"summary.json", "solution.json", "maneuver.csv"})
       EXPECT_TRUE(std::filesystem::exists(dir + "out/points/" + p + "/" + f)) << p << "/" << f;
@@ -649,6 +670,35 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   std::ifstream summary(dir + "opt/summary.json");
   EXPECT_EQ(nlohmann::json::parse(summary).at("status"), "interrupted");
   EXPECT_TRUE(std::filesystem::exists(dir + "opt/solution.json"));
+}
+
+// An hv.csv written before the on_bound column is read and rewritten with it, its rows kept; its
+// finished points are not solved again. At 10 kt the lower branch (45 m: a height on its file's
+// T_f bound, say, which the branch is at or above) is above the upper one, so the branches have
+// met and no chain goes on to 20 kt. No point is solved here.
+TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
+  const std::string dir = ::testing::TempDir() + "hv_old_csv/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "out");
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}}\n";
+  std::ofstream(dir + "out/hv.csv") << "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s\n"
+                                       "0,lower,0,converged,12,reduced_rto,4,50,100\n"
+                                       "0,upper_rto,0,converged,40,reduced_rto,10,90,200\n"
+                                       "10,lower,0,acceptable,45,reduced_rto,15,70,150\n"
+                                       "10,upper_rto,0,converged,30,reduced_rto,9,80,180\n";
+  std::ostringstream out;
+  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
+  std::ifstream f(dir + "out/hv.csv");
+  std::vector<std::string> r;
+  for (std::string line; std::getline(f, line);) r.push_back(line);
+  ASSERT_EQ(r.size(), 7u) << out.str();  // the 4 rows and the upper branch at 0 and 10 kt
+  EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound");
+  EXPECT_EQ(r[3], "10,lower,0,acceptable,45,reduced_rto,15,70,150,");
+  EXPECT_EQ(r[6], "10,upper,0,converged,30,reduced_rto,9,80,180,");
+  EXPECT_NE(out.str().find("helicopter branches met below 20 kt"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("continues"), std::string::npos) << out.str();
 }
 
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and

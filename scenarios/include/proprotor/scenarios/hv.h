@@ -37,8 +37,9 @@ struct HvSweep {
 HvSweep LoadHvSweep(const std::string& path);
 
 /// `proprotor hv <hv.yaml> [--out DIR] [--plots 0]`: writes DIR/hv.csv (columns speed_kt, branch,
-/// dnac, status, H0_m, maneuver, Tf_s, iterations, wall_s; branch "lower", "upper_rto",
-/// "upper_cto" and "upper" = the higher of the two), DIR/points/<maneuver>_<speed>kt/ and
+/// dnac, status, H0_m, maneuver, Tf_s, iterations, wall_s, on_bound; branch "lower", "upper_rto",
+/// "upper_cto" and "upper" = the higher of the two; on_bound the BoxBoundsReached of the point,
+/// ";"-separated, empty if none), DIR/points/<maneuver>_<speed>kt/ and
 /// DIR/hv.png.
 int RunHvCommand(const std::vector<std::string>& args, std::ostream& out);
 

@@ -152,7 +152,17 @@ struct ManeuverResult {
   std::vector<TerminalMean> terminal_means;
   /// The maneuver's path bounds with from_initial resolved (absolute values, the time history's units).
   std::vector<ManeuverBound> path;
+  /// BoxBoundsReached at the solution: the free H(0) and T_f bounds it ends on.
+  std::vector<std::string> on_bound;
 };
+
+/// Which of the problem's own bounds on the free initial height and final time the point (H0_m,
+/// Tf_s) lies on, within the constraint tolerance (in m and s): "H0_max", "H0_min", "Tf_max",
+/// "Tf_min"; a fixed final time (lower = upper) is never reported. An optimum on one of them is
+/// set by the file's box, not by the flight: an RTO lower branch stopped by H0_max or Tf_max
+/// lands from at least that height, and a longer T_f would land from higher still (at 20 kt the
+/// XV-15 descends steadily on one engine at 2.7 m/s; docs/maneuvers.md).
+std::vector<std::string> BoxBoundsReached(const Maneuver& m, double H0_m, double Tf_s);
 
 /// Solves the maneuver from its own trim; `previous` (same discretization) warm-starts it.
 /// Progress lines on `log` when not null.
