@@ -236,16 +236,32 @@ class Sweep {
     Record(*best, true);
   }
 
-  /// True when this mode's branches have met at a speed below v (mutex held).
-  bool Met(const HvMode& m, double v) const {
+  /// Why the chain of `branch` in mode m starts no point at v, empty when it goes on (mutex held):
+  /// - the branches met at a speed below v (lower at or above upper);
+  /// - the lower branch ended on its file's H0_max bound at a speed below v, or at v itself for
+  ///   the upper branch: every height under the box lands there, so there is no avoid region
+  ///   (XV-15, 20 kt: a steady one-engine descent of 2.71 m/s, docs/maneuvers.md) and no upper
+  ///   branch to find. A lower point on Tf_max only is a height the branch is at or above (a
+  ///   longer maneuver may land from higher), so it counts for the meeting test alone.
+  std::string Ended(const HvMode& m, double v, const std::string& branch) const {
     const bool dnac = m.name == "dnac";
     for (double u : s_.speeds_kt) {
-      if (u >= v) break;
+      if (u > v || (u == v && branch == "lower")) break;
       const HvRow* lo = Get(u, "lower", dnac);
+      if (!lo || !Finished(lo->status)) continue;
+      std::ostringstream why;
+      if ((";" + lo->on_bound + ";").find(";H0_max;") != std::string::npos) {
+        why << "the " << m.name << " lower branch at " << u
+            << " kt ended on its file's H0_max bound (every height below it lands: no avoid region)";
+        return why.str();
+      }
       const HvRow* up = Get(u, "upper", dnac);
-      if (lo && up && Finished(lo->status) && Finished(up->status) && lo->H0_m >= up->H0_m) return true;
+      if (u < v && up && Finished(up->status) && lo->H0_m >= up->H0_m) {
+        why << m.name << " branches met below " << v << " kt";
+        return why.str();
+      }
     }
-    return false;
+    return "";
   }
 
   static std::string Tag(const std::string& maneuver, double v) {
@@ -303,8 +319,8 @@ class Sweep {
           out_ << "hv: interrupted; " << m.name << " starts no new point (a rerun resumes)\n" << std::flush;
           return;
         }
-        if (Met(*c.mode, v)) {
-          out_ << "hv: " << c.mode->name << " branches met below " << v << " kt; " << m.name << " stops\n" << std::flush;
+        if (const std::string why = Ended(*c.mode, v, c.branch); !why.empty()) {
+          out_ << "hv: " << why << "; " << m.name << " stops\n" << std::flush;
           total_ -= static_cast<int>(std::count_if(s_.speeds_kt.begin(), s_.speeds_kt.end(), [&](double u) { return u >= v; }));
           return;
         }

@@ -701,6 +701,37 @@ TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
   EXPECT_EQ(out.str().find("continues"), std::string::npos) << out.str();
 }
 
+// A lower-branch point on its file's H0_max bound means every height below the box lands at that
+// speed (XV-15, 20 kt: one engine sinks steadily at 2.71 m/s, 0.21 m/s above the touchdown bound;
+// docs/maneuvers.md "Where the lower branch has no maximum"): there is no avoid region and no
+// upper branch there, so neither upper chain solves that speed and no chain goes above it, though
+// the upper branch at 10 kt is missing. Without the rule the upper chain would solve its 10-kt
+// point (the reduced RTO, one iteration) and append a row. No point is solved here.
+TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
+  const std::string dir = ::testing::TempDir() + "hv_lower_on_box/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "out");
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}}\n";
+  const std::string csv =
+      "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
+      "0,lower,0,converged,12,reduced_rto,4,50,100,\n"
+      "0,upper_rto,0,converged,40,reduced_rto,10,90,200,\n"
+      "10,lower,0,acceptable,60,reduced_rto,9,60,150,H0_max\n";
+  std::ofstream(dir + "out/hv.csv") << csv;
+  std::ostringstream out;
+  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
+  std::ifstream f(dir + "out/hv.csv");
+  std::stringstream written;
+  written << f.rdbuf();
+  EXPECT_EQ(written.str(), csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n") << out.str();
+  const std::string reason = "the helicopter lower branch at 10 kt ended on its file's H0_max bound";
+  EXPECT_NE(out.str().find("hv: " + reason), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("no avoid region); reduced_rto stops"), std::string::npos) << out.str();
+  EXPECT_EQ(out.str().find("branches met"), std::string::npos) << out.str();
+}
+
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
 // branch, is solved again from the helicopter solution (DNAC can hold the nacelles at the trim's
 // angle, so the helicopter flight is feasible for it). The chains run side by side
