@@ -83,10 +83,12 @@ solver:
   hessian: bfgs
   max_wall_time_s: 3600
 integrator:
-  # Fixed-step RK4, 2 ms (7 deg of azimuth at 606 rpm) instead of CVODE: the arc map is then
-  # smooth in its inputs and the forward differences are clean (CVODE's step-size control left
-  # 1-10 % noise in them). Error 3e-6 relative over a 1-s arc against CVODE at 1e-11; stable to
-  # 4 ms with the M = 1 blades (M = 5 blades need <= 1 ms or CVODE). docs/maneuvers.md "Derivatives".
-  fixed_step_s: 0.002
+  # Fixed-step RK4, 4 ms (14.5 deg of azimuth at 606 rpm) instead of CVODE, as the XV-15 files: the
+  # arc map is then smooth in its inputs and the forward differences are clean (CVODE's step-size
+  # control left 1-10 % noise in them). 4 ms against 2 ms (the files' step until 2026-12-24) along
+  # erica_rto_upper's 10-s guess, every arc: at most 5.4e-4 deg/s in q, 1.8e-4 deg in theta,
+  # 5.2e-4 m in H, 9.1e-4 % in NR, 20 times under the 1e-2 constraint tolerance, for half the cost.
+  # For the M = 1 blades only (M = 5 blades need <= 1 ms or CVODE). docs/maneuvers.md "Derivatives".
+  fixed_step_s: 0.004
   fd_relative_step: 1.0e-6        # controls, T_f, H(0): step / typical value
   fd_state_relative_step: 1.0e-6  # arc start states

@@ -132,6 +132,7 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
     EXPECT_NE(e.vehicle_file.find("erica.yaml"), std::string::npos);
     EXPECT_EQ(e.aircraft.propulsion.one_engine_inoperative_rating, multibody::EngineRating::kContingency);
     EXPECT_EQ(e.initial_height_sign, x.initial_height_sign);
+    EXPECT_EQ(e.fixed_step_s, x.fixed_step_s);  // 4 ms: 2 ms differs by < 1e-3 of each bound's unit (file comment)
     for (const auto& [eb, xb] : {std::pair(&e.terminal, &x.terminal), std::pair(&e.path, &x.path)}) {
       ASSERT_EQ(eb->size(), xb->size());
       for (size_t i = 0; i < eb->size(); ++i) {
