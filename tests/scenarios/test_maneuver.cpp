@@ -673,33 +673,48 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   EXPECT_TRUE(std::filesystem::exists(dir + "opt/solution.json"));
 }
 
-// An hv.csv written before the on_bound column is read and rewritten with it, its rows kept; its
-// finished points are not solved again. At 10 kt the lower branch (45 m: a height on its file's
-// T_f bound, say, which the branch is at or above) is above the upper one, so the branches have
-// met and no chain goes on to 20 kt. No point is solved here.
-TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
-  const std::string dir = ::testing::TempDir() + "hv_old_csv/";
+// Runs an hv sweep of the reduced RTO as both branches in helicopter mode at 0, 10 and 20 kt (one
+// chain at a time, no plots) over an out/hv.csv holding `csv`; returns the hv.csv after it and
+// the sweep's log in *log.
+std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log) {
+  const std::string dir = ::testing::TempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "out");
   std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
                                     "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}}\n";
-  std::ofstream(dir + "out/hv.csv") << "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s\n"
-                                       "0,lower,0,converged,12,reduced_rto,4,50,100\n"
-                                       "0,upper_rto,0,converged,40,reduced_rto,10,90,200\n"
-                                       "10,lower,0,acceptable,45,reduced_rto,15,70,150\n"
-                                       "10,upper_rto,0,converged,30,reduced_rto,9,80,180\n";
+  std::ofstream(dir + "out/hv.csv") << csv;
   std::ostringstream out;
   EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
+  *log = out.str();
   std::ifstream f(dir + "out/hv.csv");
+  std::stringstream written;
+  written << f.rdbuf();
+  return written.str();
+}
+
+// An hv.csv written before the on_bound column is read and rewritten with it, its rows kept; its
+// finished points are not solved again. At 10 kt the lower branch (45 m: a height on its file's
+// T_f bound, say, which the branch is at or above) is above the upper one, so the branches have
+// met and no chain goes on to 20 kt. No point is solved here.
+TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
+  std::string log;
+  const std::string written = SweepReducedRtoOver("hv_old_csv",
+                                                  "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s\n"
+                                                  "0,lower,0,converged,12,reduced_rto,4,50,100\n"
+                                                  "0,upper_rto,0,converged,40,reduced_rto,10,90,200\n"
+                                                  "10,lower,0,acceptable,45,reduced_rto,15,70,150\n"
+                                                  "10,upper_rto,0,converged,30,reduced_rto,9,80,180\n",
+                                                  &log);
+  std::stringstream f(written);
   std::vector<std::string> r;
   for (std::string line; std::getline(f, line);) r.push_back(line);
-  ASSERT_EQ(r.size(), 7u) << out.str();  // the 4 rows and the upper branch at 0 and 10 kt
+  ASSERT_EQ(r.size(), 7u) << log;  // the 4 rows and the upper branch at 0 and 10 kt
   EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound");
   EXPECT_EQ(r[3], "10,lower,0,acceptable,45,reduced_rto,15,70,150,");
   EXPECT_EQ(r[6], "10,upper,0,converged,30,reduced_rto,9,80,180,");
-  EXPECT_NE(out.str().find("helicopter branches met below 20 kt"), std::string::npos) << out.str();
-  EXPECT_EQ(out.str().find("continues"), std::string::npos) << out.str();
+  EXPECT_NE(log.find("helicopter branches met below 20 kt"), std::string::npos) << log;
+  EXPECT_EQ(log.find("continues"), std::string::npos) << log;
 }
 
 // A lower-branch point on its file's H0_max bound means every height below the box lands at that
@@ -709,28 +724,17 @@ TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
 // the upper branch at 10 kt is missing. Without the rule the upper chain would solve its 10-kt
 // point (the reduced RTO, one iteration) and append a row. No point is solved here.
 TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
-  const std::string dir = ::testing::TempDir() + "hv_lower_on_box/";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir + "out");
-  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
-  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
-                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}}\n";
   const std::string csv =
       "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
       "0,lower,0,converged,12,reduced_rto,4,50,100,\n"
       "0,upper_rto,0,converged,40,reduced_rto,10,90,200,\n"
       "10,lower,0,acceptable,60,reduced_rto,9,60,150,H0_max\n";
-  std::ofstream(dir + "out/hv.csv") << csv;
-  std::ostringstream out;
-  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
-  std::ifstream f(dir + "out/hv.csv");
-  std::stringstream written;
-  written << f.rdbuf();
-  EXPECT_EQ(written.str(), csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n") << out.str();
+  std::string log;
+  EXPECT_EQ(SweepReducedRtoOver("hv_lower_on_box", csv, &log), csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n") << log;
   const std::string reason = "the helicopter lower branch at 10 kt ended on its file's H0_max bound";
-  EXPECT_NE(out.str().find("hv: " + reason), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("no avoid region); reduced_rto stops"), std::string::npos) << out.str();
-  EXPECT_EQ(out.str().find("branches met"), std::string::npos) << out.str();
+  EXPECT_NE(log.find("hv: " + reason), std::string::npos) << log;
+  EXPECT_NE(log.find("no avoid region); reduced_rto stops"), std::string::npos) << log;
+  EXPECT_EQ(log.find("branches met"), std::string::npos) << log;
 }
 
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
