@@ -242,21 +242,31 @@ class Sweep {
   ///   the upper branch: every height under the box lands there, so there is no avoid region
   ///   (XV-15, 20 kt: a steady one-engine descent of 2.71 m/s, docs/maneuvers.md) and no upper
   ///   branch to find. A lower point on Tf_max only is a height the branch is at or above (a
-  ///   longer maneuver may land from higher), so it counts for the meeting test alone.
+  ///   longer maneuver may land from higher), so it counts for the meeting test alone;
+  /// - for DNAC, the helicopter lower branch on its H0_max bound at v or below: DNAC can hold the
+  ///   nacelles at the trim's angle and fly the helicopter landing, so every height under that box
+  ///   lands with DNAC too, and not even the DNAC lower point at that speed is solved.
   std::string Ended(const HvMode& m, double v, const std::string& branch) const {
     const bool dnac = m.name == "dnac";
     for (double u : s_.speeds_kt) {
-      if (u > v || (u == v && branch == "lower")) break;
-      const HvRow* lo = Get(u, "lower", dnac);
-      if (!lo || !Finished(lo->status)) continue;
-      std::ostringstream why;
-      if ((";" + lo->on_bound + ";").find(";H0_max;") != std::string::npos) {
-        why << "the " << m.name << " lower branch at " << u
-            << " kt ended on its file's H0_max bound (every height below it lands: no avoid region)";
+      if (u > v) break;
+      const bool below = u < v;
+      auto on_box = [&](bool of_dnac) {
+        const HvRow* lo = Get(u, "lower", of_dnac);
+        return lo && Finished(lo->status) && (";" + lo->on_bound + ";").find(";H0_max;") != std::string::npos;
+      };
+      const bool own = (below || branch != "lower") && on_box(dnac);
+      if (own || (dnac && on_box(false))) {
+        std::ostringstream why;
+        why << "the " << (own ? m.name : "helicopter") << " lower branch at " << u
+            << " kt ended on its file's H0_max bound (every height below it lands" << (own ? "" : ", with DNAC too")
+            << ": no avoid region)";
         return why.str();
       }
+      const HvRow* lo = Get(u, "lower", dnac);
       const HvRow* up = Get(u, "upper", dnac);
-      if (u < v && up && Finished(up->status) && lo->H0_m >= up->H0_m) {
+      if (below && lo && up && Finished(lo->status) && Finished(up->status) && lo->H0_m >= up->H0_m) {
+        std::ostringstream why;
         why << m.name << " branches met below " << v << " kt";
         return why.str();
       }

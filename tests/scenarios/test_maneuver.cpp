@@ -673,16 +673,17 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
   EXPECT_TRUE(std::filesystem::exists(dir + "opt/solution.json"));
 }
 
-// Runs an hv sweep of the reduced RTO as both branches in helicopter mode at 0, 10 and 20 kt (one
-// chain at a time, no plots) over an out/hv.csv holding `csv`; returns the hv.csv after it and
-// the sweep's log in *log.
-std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log) {
+// Runs an hv sweep of the reduced RTO as both branches in helicopter mode (and, with `dnac`, in
+// the DNAC mode too, the same file) at 0, 10 and 20 kt (one chain at a time, no plots) over an
+// out/hv.csv holding `csv`; returns the hv.csv after it and the sweep's log in *log.
+std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log, bool dnac = false) {
   const std::string dir = ::testing::TempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "out");
   std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
-                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}}\n";
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}"
+                                 << (dnac ? ", dnac: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}" : "") << "}\n";
   std::ofstream(dir + "out/hv.csv") << csv;
   std::ostringstream out;
   EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
@@ -721,19 +722,24 @@ TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
 // speed (XV-15, 20 kt: one engine sinks steadily at 2.71 m/s, 0.21 m/s above the touchdown bound;
 // docs/maneuvers.md "Where the lower branch has no maximum"): there is no avoid region and no
 // upper branch there, so neither upper chain solves that speed and no chain goes above it, though
-// the upper branch at 10 kt is missing. Without the rule the upper chain would solve its 10-kt
-// point (the reduced RTO, one iteration) and append a row. No point is solved here.
+// the upper branch at 10 kt is missing. DNAC can fly the helicopter landing (nacelles held), so
+// the DNAC chains, lower included, stop there too. Without the rules the chains would solve their
+// 10-kt points (the reduced RTO, one iteration each) and append rows. No point is solved here.
 TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
   const std::string csv =
       "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
       "0,lower,0,converged,12,reduced_rto,4,50,100,\n"
       "0,upper_rto,0,converged,40,reduced_rto,10,90,200,\n"
-      "10,lower,0,acceptable,60,reduced_rto,9,60,150,H0_max\n";
+      "10,lower,0,acceptable,60,reduced_rto,9,60,150,H0_max\n"
+      "0,lower,1,converged,13,reduced_rto,4,50,100,\n"
+      "0,upper_rto,1,converged,30,reduced_rto,10,90,200,\n";
   std::string log;
-  EXPECT_EQ(SweepReducedRtoOver("hv_lower_on_box", csv, &log), csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n") << log;
-  const std::string reason = "the helicopter lower branch at 10 kt ended on its file's H0_max bound";
-  EXPECT_NE(log.find("hv: " + reason), std::string::npos) << log;
-  EXPECT_NE(log.find("no avoid region); reduced_rto stops"), std::string::npos) << log;
+  EXPECT_EQ(SweepReducedRtoOver("hv_lower_on_box", csv, &log, true),
+            csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n0,upper,1,converged,30,reduced_rto,10,90,200,\n")
+      << log;
+  const std::string reason = "hv: the helicopter lower branch at 10 kt ended on its file's H0_max bound (every height below it lands";
+  EXPECT_NE(log.find(reason + ": no avoid region); reduced_rto stops"), std::string::npos) << log;
+  EXPECT_NE(log.find(reason + ", with DNAC too: no avoid region); reduced_rto stops"), std::string::npos) << log;
   EXPECT_EQ(log.find("branches met"), std::string::npos) << log;
 }
 
