@@ -251,19 +251,18 @@ class Sweep {
     for (double u : s_.speeds_kt) {
       if (u > v) break;
       const bool below = u < v;
-      auto on_box = [&](bool of_dnac) {
-        const HvRow* lo = Get(u, "lower", of_dnac);
-        return lo && Finished(lo->status) && (";" + lo->on_bound + ";").find(";H0_max;") != std::string::npos;
+      auto on_box = [](const HvRow* r) {
+        return r && Finished(r->status) && (";" + r->on_bound + ";").find(";H0_max;") != std::string::npos;
       };
-      const bool own = (below || branch != "lower") && on_box(dnac);
-      if (own || (dnac && on_box(false))) {
+      const HvRow* lo = Get(u, "lower", dnac);
+      const bool own = (below || branch != "lower") && on_box(lo);
+      if (own || (dnac && on_box(Get(u, "lower", false)))) {
         std::ostringstream why;
         why << "the " << (own ? m.name : "helicopter") << " lower branch at " << u
             << " kt ended on its file's H0_max bound (every height below it lands" << (own ? "" : ", with DNAC too")
             << ": no avoid region)";
         return why.str();
       }
-      const HvRow* lo = Get(u, "lower", dnac);
       const HvRow* up = Get(u, "upper", dnac);
       if (below && lo && up && Finished(lo->status) && Finished(up->status) && lo->H0_m >= up->H0_m) {
         std::ostringstream why;
