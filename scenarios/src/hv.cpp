@@ -237,7 +237,9 @@ class Sweep {
   }
 
   /// Why the chain of `branch` in mode m starts no point at v, empty when it goes on (mutex held):
-  /// - the branches met at a speed below v (lower at or above upper);
+  /// - the branches met at a speed below v: lower at or above upper, within `tol` (m; the upper
+  ///   points are searched above the lower branch, so where they meet the upper one ends on that
+  ///   bound, a hair above it);
   /// - the lower branch ended on its file's H0_max bound at a speed below v, or at v itself for
   ///   the upper branch: every height under the box lands there, so there is no avoid region
   ///   (XV-15, 20 kt: a steady one-engine descent of 2.71 m/s, docs/maneuvers.md) and no upper
@@ -246,7 +248,7 @@ class Sweep {
   /// - for DNAC, the helicopter lower branch on its H0_max bound at v or below: DNAC can hold the
   ///   nacelles at the trim's angle and fly the helicopter landing, so every height under that box
   ///   lands with DNAC too, and not even the DNAC lower point at that speed is solved.
-  std::string Ended(const HvMode& m, double v, const std::string& branch) const {
+  std::string Ended(const HvMode& m, double v, const std::string& branch, double tol) const {
     const bool dnac = m.name == "dnac";
     for (double u : s_.speeds_kt) {
       if (u > v) break;
@@ -264,13 +266,27 @@ class Sweep {
         return why.str();
       }
       const HvRow* up = Get(u, "upper", dnac);
-      if (below && lo && up && Finished(lo->status) && Finished(up->status) && lo->H0_m >= up->H0_m) {
+      if (below && lo && up && Finished(lo->status) && Finished(up->status) && lo->H0_m >= up->H0_m - tol) {
         std::ostringstream why;
         why << m.name << " branches met below " << v << " kt";
         return why.str();
       }
     }
     return "";
+  }
+
+  /// Waits (mutex held by `lock`) until the chain of `branch` in the helicopter mode (or DNAC) has
+  /// recorded or skipped its point at v or has ended, saying `waits` on the log if it must. A
+  /// chain only waits for one that comes before it in chains_ (the helicopter chains first, in
+  /// each mode the lower one first), which is running or has ended, so no wait is circular.
+  void WaitForPoint(bool dnac, const std::string& branch, double v, const std::string& waits, std::unique_lock<std::mutex>& lock) {
+    const auto o = std::find_if(chains_.begin(), chains_.end(),
+                                [&](const Chain& k) { return (k.mode->name == "dnac") == dnac && k.branch == branch; });
+    if (o == chains_.end()) return;
+    auto pending = [&] { return o->state == Chain::kRunning && o->reached_kt < v; };
+    if (!pending()) return;
+    out_ << "hv: " << waits << " at " << v << " kt\n" << std::flush;
+    changed_.wait(lock, [&] { return !pending(); });
   }
 
   static std::string Tag(const std::string& maneuver, double v) {
@@ -322,18 +338,24 @@ class Sweep {
     for (double v : s_.speeds_kt) {
       const std::string tag = Tag(m.name, v);
       const std::string point_dir = PointDir(m.name, v);
+      Maneuver mv = m;  // the problem at v
+      mv.trim.speed_mps = v * kKnot;
       {
-        std::lock_guard<std::mutex> lock(mutex_);
+        std::unique_lock<std::mutex> lock(mutex_);
+        const HvRow* done = Get(v, c.branch, dnac);
+        // An upper point is searched above the lower branch at its speed (below), which may still
+        // be solving in a parallel chain.
+        if (c.branch != "lower" && !(done && Finished(done->status)))
+          WaitForPoint(dnac, "lower", v, tag + " waits for the " + c.mode->name + " lower-branch point", lock);
         if (InterruptFlag().load()) {
           out_ << "hv: interrupted; " << m.name << " starts no new point (a rerun resumes)\n" << std::flush;
           return;
         }
-        if (const std::string why = Ended(*c.mode, v, c.branch); !why.empty()) {
+        if (const std::string why = Ended(*c.mode, v, c.branch, m.constraint_tolerance); !why.empty()) {
           out_ << "hv: " << why << "; " << m.name << " stops\n" << std::flush;
           total_ -= static_cast<int>(std::count_if(s_.speeds_kt.begin(), s_.speeds_kt.end(), [&](double u) { return u >= v; }));
           return;
         }
-        const HvRow* done = Get(v, c.branch, dnac);
         if (done && Finished(done->status)) {
           ++skipped_;
           c.reached_kt = v;
@@ -349,9 +371,20 @@ class Sweep {
           previous = ReadManeuverSolution(point_dir + "/solution.json");
           out_ << "hv: " << tag << " continues from its " << done->status << " point\n" << std::flush;
         }
+        // Every height up to the lower branch lands (its flights), so a minimization of H(0) that
+        // gets there has left the upper branch for those landings (the XV-15 RTO upper at 10 kt,
+        // from its neighbour's flight: 3.84 m, a 2-s landing; docs/maneuvers.md). The upper
+        // branch is searched above it; an upper point on that bound means the branches met.
+        if (const HvRow* lo = Get(v, "lower", dnac);
+            c.branch != "lower" && lo && Finished(lo->status) && lo->H0_m > mv.initial_height_lower_m) {
+          mv.initial_height_lower_m = std::min(lo->H0_m, mv.initial_height_upper_m);
+          mv.initial_height_guess_m = std::max(mv.initial_height_guess_m, mv.initial_height_lower_m);
+          out_ << "hv: " << tag << " is searched above the " << c.mode->name << " lower branch: H(0) >= "
+               << mv.initial_height_lower_m << " m\n"
+               << std::flush;
+        }
       }
-      m.trim.speed_mps = v * kKnot;
-      Solved point = Solve(vehicle, m, c.branch, dnac, v, previous ? &*previous : nullptr, point_dir);
+      Solved point = Solve(vehicle, mv, c.branch, dnac, v, previous ? &*previous : nullptr, point_dir);
       // The DNAC problem can hold the nacelles at the trim's angle, so its optimum is never worse
       // than the helicopter mode's at the same speed; a DNAC point that ends worse than, or fails
       // where, the finished helicopter point did ended in a worse local optimum (hover RTO lower:
@@ -362,20 +395,11 @@ class Sweep {
         std::string seed;
         {
           std::unique_lock<std::mutex> lock(mutex_);
-          // The helicopter chains come first, so one of this branch is running (or has ended)
-          // when this chain gets here; its point at v may not be finished yet with parallel chains.
-          const auto helicopter = std::find_if(chains_.begin(), chains_.end(), [&](const Chain& o) {
-            return o.mode->name != "dnac" && o.branch == c.branch;
-          });
-          auto pending = [&] { return helicopter->state == Chain::kRunning && helicopter->reached_kt < v; };
-          if (helicopter != chains_.end() && pending()) {
-            out_ << "hv: " << tag << " waits for the helicopter point at " << v << " kt\n" << std::flush;
-            changed_.wait(lock, [&] { return !pending(); });
-          }
+          WaitForPoint(false, c.branch, v, tag + " waits for the helicopter point", lock);
           const HvRow* h = Get(v, c.branch, false);
           const bool worse = h && Finished(h->status) &&
                              (!Finished(point.row.status) ||
-                              m.initial_height_sign * (point.row.H0_m - h->H0_m) > m.constraint_tolerance);
+                              mv.initial_height_sign * (point.row.H0_m - h->H0_m) > mv.constraint_tolerance);
           if (worse && std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
             seed = PointDir(h->maneuver, v) + "/solution.json";
         }
@@ -387,13 +411,13 @@ class Sweep {
                  << std::defaultfloat << std::setprecision(6) << std::flush;
           }
           const optim::SolveResult h = ReadManeuverSolution(seed);
-          Solved again = Solve(vehicle, m, c.branch, dnac, v, &h, point_dir + "_from_helicopter");
+          Solved again = Solve(vehicle, mv, c.branch, dnac, v, &h, point_dir + "_from_helicopter");
           const bool better = Finished(again.row.status) &&
-                              (!Finished(point.row.status) || m.initial_height_sign * (again.row.H0_m - point.row.H0_m) < 0);
+                              (!Finished(point.row.status) || mv.initial_height_sign * (again.row.H0_m - point.row.H0_m) < 0);
           const int iterations = point.row.iterations + again.row.iterations;
           const double wall_s = point.row.wall_s + again.row.wall_s;
           if (better) {
-            WriteManeuverResult(point_dir, vehicle, m, *again.result);
+            WriteManeuverResult(point_dir, vehicle, mv, *again.result);
             point = std::move(again);
           }
           point.row.iterations = iterations;
@@ -420,7 +444,7 @@ class Sweep {
     const double per_point = done_ > 0 ? wall_sum_ / done_ : 0.0;
     const int parallel = std::max(1, std::min<int>(s_.parallel_chains, static_cast<int>(chains_.size())));
     out_ << std::fixed << std::setprecision(1) << "hv: " << tag << ' ' << row.status << " H0 " << row.H0_m << " m"
-         << (row.on_bound.empty() ? "" : " on the file's " + row.on_bound + " bound") << " (" << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", stopped "
+         << (row.on_bound.empty() ? "" : " on its " + row.on_bound + " bound") << " (" << row.wall_s << " s) | done " << done_ + skipped_ << '/' << total_ << ", running " << running_ << ", stopped "
          << stopped_ << " (a rerun continues them), failed " << failed_ << ", about " << std::setprecision(0) << left * per_point / parallel / 60 << " min left\n"
          << std::defaultfloat << std::setprecision(6) << std::flush;  // the stream's defaults for the next line
   }

@@ -675,8 +675,10 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
 
 // Runs an hv sweep of the reduced RTO as both branches in helicopter mode (and, with `dnac`, in
 // the DNAC mode too, the same file) at 0, 10 and 20 kt (one chain at a time, no plots) over an
-// out/hv.csv holding `csv`; returns the hv.csv after it and the sweep's log in *log.
-std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log, bool dnac = false) {
+// out/hv.csv holding `csv`; returns the hv.csv after it and the sweep's log in *log. The sweep's
+// exit code is expected to be `rc` (1: a point stopped by its limit).
+std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log, bool dnac = false,
+                                int rc = 0) {
   const std::string dir = ::testing::TempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "out");
@@ -686,7 +688,7 @@ std::string SweepReducedRtoOver(const std::string& name, const std::string& csv,
                                  << (dnac ? ", dnac: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}" : "") << "}\n";
   std::ofstream(dir + "out/hv.csv") << csv;
   std::ostringstream out;
-  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), 0) << out.str();
+  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), rc) << out.str();
   *log = out.str();
   std::ifstream f(dir + "out/hv.csv");
   std::stringstream written;
@@ -741,6 +743,29 @@ TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
   EXPECT_NE(log.find(reason + ": no avoid region); reduced_rto stops"), std::string::npos) << log;
   EXPECT_NE(log.find(reason + ", with DNAC too: no avoid region); reduced_rto stops"), std::string::npos) << log;
   EXPECT_EQ(log.find("branches met"), std::string::npos) << log;
+}
+
+// Every height up to the lower branch lands (its flights), so an upper point is searched above it:
+// from its neighbour's flight the XV-15 RTO upper at 10 kt otherwise ended at 3.84 m, a 2-s
+// landing under the 16.40-m lower branch (docs/maneuvers.md). Here the hover upper point is solved
+// (the reduced RTO, one iteration) with H(0) >= the 20-m lower point, its 10-m guess raised to it;
+// at 10 kt the upper point ended on that bound, 0.5 mm above the lower branch (tolerance 1 mm):
+// the branches met there, so no chain solves 20 kt.
+TEST(HvSweepRun, AnUpperPointIsSearchedAboveTheLowerBranch) {
+  const std::string csv =
+      "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
+      "0,lower,0,converged,20,reduced_rto,1,5,10,\n"
+      "10,lower,0,converged,25,reduced_rto,1,5,10,\n"
+      "10,upper_rto,0,converged,25.0005,reduced_rto,1,5,10,H0_min\n";
+  std::string log;
+  const std::string written = SweepReducedRtoOver("hv_upper_above_lower", csv, &log, false, 1);
+  ASSERT_EQ(written.rfind(csv + "10,upper,0,converged,25.0005,reduced_rto,1,5,10,H0_min\n0,upper_rto,0,iteration_limit,", 0), 0u)
+      << written << log;
+  EXPECT_NE(log.find("hv: reduced_rto_0kt is searched above the helicopter lower branch: H(0) >= 20 m"), std::string::npos) << log;
+  const std::string hover = written.substr(written.rfind("0,upper_rto,0,iteration_limit,"));
+  EXPECT_GE(std::stod(hover.substr(std::string("0,upper_rto,0,iteration_limit,").size())), 20.0 - 1e-6) << hover;
+  EXPECT_NE(log.find("helicopter branches met below 20 kt; reduced_rto stops"), std::string::npos) << log;
+  EXPECT_EQ(written.find("\n20,"), std::string::npos) << written;
 }
 
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
