@@ -9,8 +9,10 @@
 /// previous speed's solution. Chains run in parallel (`parallel_chains`), each solve with the
 /// remaining cores for its finite differences. Every finished point is appended to hv.csv at
 /// once (and its own directory written); a rerun skips the points hv.csv already has as
-/// converged, so an interrupted sweep resumes. A chain stops at the first speed where its mode's
-/// lower branch is at or above the upper branch (the branches have met).
+/// converged, so an interrupted sweep resumes. The upper-branch points of a mode are searched
+/// above its lower point at the same speed (every height up to it lands). A chain stops at the
+/// first speed where its mode's lower branch is at or above the upper branch (the branches have
+/// met) or above one where the lower branch ended on its file's H0_max bound.
 #include <iosfwd>
 #include <string>
 #include <vector>
