@@ -26,7 +26,7 @@ engine_failure:
 initial_height:
   objective: minimize
   guess_m: 40
-  lower_m: 3.5
+  lower_m: 3.5               # an hv sweep raises it to the lower branch at the speed (docs/maneuvers.md)
   upper_m: 300
 final_time:
   guess_s: 10
