@@ -8,8 +8,9 @@ branch (branch "upper": the higher of RTO upper and CTO) as H(0) in m and ft, he
 solid and DNAC dashed, through the converged points; points stopped by their time or iteration
 limit or interrupted (not converged, their H(0) not the branch's) as hollow markers. Converged points
 that end on their file's H(0) or T_f bound (column on_bound) are the box's, not the branch's: drawn as
-triangles (pointing up on the lower branch: it is at or above), outside the curves. The avoid region
-between the converged branches is shaded. The speed axis spans every row of the file.
+triangles (pointing up on the lower branch: it is at or above), outside the curves; an upper point on
+H0_min only is on the curve: in a sweep that bound is the lower branch, where the branches meet.
+The avoid region between the converged branches is shaded. The speed axis spans every row of the file.
 Errors (missing file, bad header) -> message on stderr, exit 2.
 """
 import argparse
@@ -47,10 +48,14 @@ def main():
     for dnac, style, label in (("0", "-", "helicopter mode"), ("1", "--", "DNAC")):
         curves = {}
         for branch in ("lower", "upper"):
+            def box(r):  # on a bound of the file's box, not at the branch
+                meets = {"H0_min"} if branch == "upper" else set()
+                return bool(set(filter(None, (r.get("on_bound") or "").split(";"))) - meets)
+
             def points(statuses, on_bound=False):
                 return sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
                               if r["branch"] == branch and r["dnac"] == dnac and r["status"] in statuses
-                              and bool(r.get("on_bound") or "") == on_bound)
+                              and box(r) == on_bound)
             pts = points(("converged", "acceptable"))
             if pts:
                 curves[branch] = pts
