@@ -397,9 +397,11 @@ class Sweep {
           std::unique_lock<std::mutex> lock(mutex_);
           WaitForPoint(false, c.branch, v, tag + " waits for the helicopter point", lock);
           const HvRow* h = Get(v, c.branch, false);
+          // A point stopped by its limit that is already better is continued by a rerun instead
+          // (the hover CTO DNAC at its time limit: 45.69 m, the helicopter's 69.03 m).
+          const bool failed = !Finished(point.row.status) && !Resumable(point.row.status);
           const bool worse = h && Finished(h->status) &&
-                             (!Finished(point.row.status) ||
-                              mv.initial_height_sign * (point.row.H0_m - h->H0_m) > mv.constraint_tolerance);
+                             (failed || mv.initial_height_sign * (point.row.H0_m - h->H0_m) > mv.constraint_tolerance);
           if (worse && std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
             seed = PointDir(h->maneuver, v) + "/solution.json";
         }

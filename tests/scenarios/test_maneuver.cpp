@@ -809,6 +809,18 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   const nlohmann::json kept = summary("reduced_rto_dnac_0kt");
   EXPECT_NEAR(kept.at("H0_m").get<double>(), kept.at("guess_H0_m").get<double>(), 1e-9);
   EXPECT_NE(out.find("done 2/2, running 0, stopped 1 (a rerun continues them), failed 0"), std::string::npos) << out;
+  // A DNAC point stopped by its limit that is already better than the helicopter point is not
+  // solved again: a rerun continues it (the hover CTO DNAC at its time limit: 45.69 m, the
+  // helicopter's 69.03 m). Here the helicopter row says 3.5 m, the bottom of the box, under the
+  // DNAC start.
+  std::filesystem::create_directories(dir + "better/points");
+  std::filesystem::copy(dir + "out/points/reduced_rto_0kt", dir + "better/points/reduced_rto_0kt");
+  std::ofstream(dir + "better/hv.csv") << "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
+                                          "0,lower,0,converged,3.5,reduced_rto,1,80,10,\n";
+  std::ostringstream better;
+  RunHvCommand({dir + "hv.yaml", "--out", dir + "better", "--plots", "0"}, better);
+  EXPECT_NE(better.str().find("reduced_rto_dnac_0kt iteration_limit H0"), std::string::npos) << better.str();
+  EXPECT_EQ(better.str().find("solved again"), std::string::npos) << better.str();
 }
 
 }  // namespace
