@@ -6,7 +6,8 @@
 Draws, against the initial forward speed (kt), the lower branch (branch "lower") and the upper
 branch (branch "upper": the higher of RTO upper and CTO) as H(0) in m and ft, helicopter mode
 solid and DNAC dashed, through the converged points; points stopped by their time or iteration
-limit or interrupted (not converged, their H(0) not the branch's) as hollow markers. Converged points
+limit or interrupted (not converged, their H(0) not the branch's) as hollow markers (for the upper
+branch, until it has a row at that speed, its candidates upper_rto and upper_cto so stopped). Converged points
 that end on their file's H(0) or T_f bound (column on_bound) are the box's, not the branch's: drawn as
 triangles (pointing up on the lower branch: it is at or above), outside the curves; an upper point on
 H0_min only is on the curve: in a sweep that bound is the lower branch, where the branches meet.
@@ -43,6 +44,8 @@ def main():
     need = {"speed_kt", "branch", "dnac", "status", "H0_m"}
     if rows and not need <= set(rows[0]):
         fail(f"{a.csv}: expected columns {sorted(need)}")
+    # A rerun appends a point's new row: the last one of each speed, branch and mode holds, as in the sweep.
+    rows = list({(float(r["speed_kt"]), r["branch"], r["dnac"]): r for r in rows}.values())
     fig, ax = plt.subplots(figsize=(7, 5))
     colors = {"lower": "tab:blue", "upper": "tab:orange"}
     for dnac, style, label in (("0", "-", "helicopter mode"), ("1", "--", "DNAC")):
@@ -62,6 +65,12 @@ def main():
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", color=colors[branch],
                         label=f"{branch} branch, {label}")
             open_pts = points(("time_limit", "iteration_limit", "interrupted"))
+            if branch == "upper":  # no "upper" row until both candidates finish: the stopped candidates
+                done = {p[0] for p in pts}
+                open_pts = sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
+                                  if r["branch"] in ("upper_rto", "upper_cto") and r["dnac"] == dnac
+                                  and r["status"] in ("time_limit", "iteration_limit", "interrupted")
+                                  and float(r["speed_kt"]) not in done)
             if open_pts:
                 ax.plot([p[0] for p in open_pts], [p[1] for p in open_pts], linestyle="none", marker="o",
                         mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (stopped early)")
