@@ -124,12 +124,20 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
     }
   }
   // The ERICA-like comparison cases: the XV-15 problems on the approximate vehicle, its live
-  // engine at the 30-s OEI (contingency) rating (file comment).
-  for (const std::string base : {"rto_lower", "rto_upper", "cto"}) {
+  // engine at the 30-s OEI (contingency) rating (file comment), with DNAC as the XV-15's.
+  for (const std::string base : {"rto_lower", "rto_upper", "cto", "rto_lower_dnac", "rto_upper_dnac", "cto_dnac"}) {
     SCOPED_TRACE(base);
     const Maneuver e = LoadManeuver(ManeuverPath("erica_" + base));
     const Maneuver x = LoadManeuver(ManeuverPath(base));
+    EXPECT_EQ(e.name, "erica_" + base);
     EXPECT_NE(e.vehicle_file.find("erica.yaml"), std::string::npos);
+    ASSERT_EQ(e.controls.size(), x.controls.size());
+    for (size_t i = 0; i < e.controls.size(); ++i) {
+      EXPECT_EQ(e.controls[i].name, x.controls[i].name);
+      EXPECT_EQ(e.controls[i].lower, x.controls[i].lower);
+      EXPECT_EQ(e.controls[i].upper, x.controls[i].upper);
+      EXPECT_EQ(e.controls[i].rate_weight, x.controls[i].rate_weight);
+    }
     EXPECT_EQ(e.aircraft.propulsion.one_engine_inoperative_rating, multibody::EngineRating::kContingency);
     EXPECT_EQ(e.initial_height_sign, x.initial_height_sign);
     EXPECT_EQ(e.fixed_step_s, x.fixed_step_s);  // 4 ms: 2 ms differs by < 1e-3 of each bound's unit (file comment)
