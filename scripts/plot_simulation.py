@@ -41,7 +41,8 @@ KW_PER_HP = 0.745699872
 # Each figure is a list of panels: (axis name, [(column, legend label), ...]).
 STATES = [
     ("height H", [("H_m", "H")]),
-    ("ground speed", [("U_mps", "U (forward)"), ("V_mps", "V (lateral)"), ("VZ_mps", "VZ (down +)")]),
+    ("ground speed", [("U_mps", "U (forward)"), ("V_mps", "V (lateral)"), ("VZ_mps", "VZ (down +)"),
+                      ("ground_speed_mps", "|U, V| (horizontal)")]),
     ("body velocity", [("u_mps", "u"), ("v_mps", "v"), ("w_mps", "w")]),
     ("attitude", [("theta_deg", "θ (pitch)"), ("phi_deg", "φ (roll)"), ("psi_deg", "ψ (yaw)")]),
     ("body rate", [("p_degps", "p"), ("q_degps", "q"), ("r_degps", "r")]),

@@ -65,13 +65,15 @@ path:
   # (time limit; hover: 12.14 m), a fly-away, not a rejected take-off; the hover optimum stays
   # within -0.3..2.3 deg, so the bound leaves it as it is. 16 samples per arc (rto_upper.yaml).
   theta_deg: {lower: -10, upper: 10, samples_per_arc: 16}
-  # The lower branch lands without gaining speed: ground speed at most 0.5 m/s (1 kt) above the
-  # trim's along the whole maneuver (from_initial: offsets from the value at t = 0; our bound, the
-  # paper states none). Without it the 10-kt maximization crossed the avoid region to the upper
-  # branch's dive and landed from the H(0) box bound, 60 m, at up to 14.2 m/s (acceptable; hover
-  # 12.14 m): every height above the upper branch is landable too, so H(0) has no maximum there.
-  # The hover optimum never moves forward (U <= 0.00 m/s), so the bound leaves it as it is.
-  U_mps: {upper: 0.5, from_initial: true, samples_per_arc: 4}
+  # The lower branch lands without gaining speed: horizontal ground speed, in any direction, at
+  # most 0.5 m/s (1 kt) above the trim's along the whole maneuver (from_initial: offsets from the
+  # value at t = 0; our bound, the paper states none). Without it the 10-kt maximization crossed
+  # the avoid region to the upper branch's dive and landed from the H(0) box bound, 60 m, at up to
+  # 14.2 m/s (acceptable; hover 12.14 m): every height above the upper branch is landable too, so
+  # H(0) has no maximum there. With the forward speed U alone bounded (until 2026-12-24) the
+  # ERICA-like hover point escaped backwards instead: 33.71 m and rising, landing at 7.75 m/s
+  # rearward (docs/maneuvers.md).
+  ground_speed_mps: {upper: 0.5, from_initial: true, samples_per_arc: 4}
 discretization:
   arcs: 8
   knots_per_arc: 3

@@ -151,7 +151,8 @@ const std::vector<std::string>& TimeHistoryColumns() {
       "thrust_right_N", "thrust_left_N", "torque_right_Nm", "torque_left_Nm", "torque_Nm", "power_right_W",
       "power_left_W", "power_W", "engine_torque_right_Nm", "engine_torque_left_Nm", "available_torque_Nm",
       "engine_power_W", "inflow_right_mps", "inflow_left_mps", "download_right_N", "download_left_N",
-      "disc_tilt_aft_right_deg", "disc_tilt_starboard_right_deg", "disc_tilt_aft_left_deg", "disc_tilt_starboard_left_deg"};
+      "disc_tilt_aft_right_deg", "disc_tilt_starboard_right_deg", "disc_tilt_aft_left_deg", "disc_tilt_starboard_left_deg",
+      "ground_speed_mps"};
   return columns;
 }
 
@@ -207,6 +208,7 @@ std::vector<double> TimeHistoryRow(double t, const AircraftOutputs& o, const Pil
     r.push_back(o.disc_tilt_rad[static_cast<size_t>(side)].x() / kDeg);
     r.push_back(o.disc_tilt_rad[static_cast<size_t>(side)].y() / kDeg);
   }
+  r.push_back(std::hypot(v.v_E_mps.x(), v.v_E_mps.y()));  // horizontal ground speed, either direction
   return r;
 }
 

@@ -90,9 +90,11 @@ TEST(ManeuverFile, ShippedManeuversCarryThePapersConstraints) {
         EXPECT_EQ(theta->lower, -1.0);
         EXPECT_EQ(theta->upper, 10.0);
       }
-      // The lower branch lands without gaining ground speed (1 kt above the trim's at most): without
-      // it the 10-kt maximization crossed the avoid region to the upper branch's dive (file comment).
-      const ManeuverBound* u = Find(m.path, "U_mps");
+      // The lower branch lands without gaining ground speed in any direction (1 kt above the trim's
+      // at most): without it the 10-kt maximization crossed the avoid region to the upper branch's
+      // dive, and with U alone bounded the ERICA-like hover point escaped backwards (file comment).
+      EXPECT_EQ(Find(m.path, "U_mps"), nullptr);
+      const ManeuverBound* u = Find(m.path, "ground_speed_mps");
       if (base == "rto_lower") {
         ASSERT_NE(u, nullptr);
         EXPECT_TRUE(u->from_initial);
