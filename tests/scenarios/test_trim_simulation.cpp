@@ -188,6 +188,11 @@ void CheckTrimHeld() {
   EXPECT_LT((H.array() - H[0]).abs().maxCoeff(), 0.5);
   EXPECT_LT(vz.cwiseAbs().maxCoeff(), 0.5);
   EXPECT_LT(u.cwiseAbs().maxCoeff(), 0.5);
+  // ground_speed_mps is the horizontal ground speed in any direction, |(U, V)| (U along the
+  // heading, V across it: an orthonormal pair in the horizontal plane).
+  const Eigen::VectorXd v = Column(r, "V_mps"), g = Column(r, "ground_speed_mps");
+  EXPECT_LT((g.array() - (u.array().square() + v.array().square()).sqrt()).abs().maxCoeff(), 1e-12);
+  EXPECT_GT(g.maxCoeff(), 0.0);  // the drift is not zero (above), so the check is not 0 = 0
   EXPECT_LT((theta.array() - theta[0]).abs().maxCoeff(), 2.0);
   EXPECT_LT((phi.array() - phi[0]).abs().maxCoeff(), 2.0);
   EXPECT_LT((nr.array() - nr[0]).abs().maxCoeff(), 0.5);
