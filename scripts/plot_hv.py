@@ -55,22 +55,19 @@ def main():
                 meets = {"H0_min"} if branch == "upper" else set()
                 return bool(set(filter(None, (r.get("on_bound") or "").split(";"))) - meets)
 
-            def points(statuses, on_bound=False):
+            def points(statuses, on_bound=False, branches=(branch,)):
                 return sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
-                              if r["branch"] == branch and r["dnac"] == dnac and r["status"] in statuses
+                              if r["branch"] in branches and r["dnac"] == dnac and r["status"] in statuses
                               and box(r) == on_bound)
             pts = points(("converged", "acceptable"))
             if pts:
                 curves[branch] = pts
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker="o", color=colors[branch],
                         label=f"{branch} branch, {label}")
-            open_pts = points(("time_limit", "iteration_limit", "interrupted"))
-            if branch == "upper":  # no "upper" row until both candidates finish: the stopped candidates
-                done = {p[0] for p in pts}
-                open_pts = sorted((float(r["speed_kt"]), float(r["H0_m"])) for r in rows
-                                  if r["branch"] in ("upper_rto", "upper_cto") and r["dnac"] == dnac
-                                  and r["status"] in ("time_limit", "iteration_limit", "interrupted")
-                                  and float(r["speed_kt"]) not in done)
+            # No "upper" row until both candidates finish: the upper branch's are its stopped candidates.
+            open_pts = points(("time_limit", "iteration_limit", "interrupted"),
+                              branches=("upper_rto", "upper_cto") if branch == "upper" else (branch,))
+            open_pts = [p for p in open_pts if p[0] not in {q[0] for q in pts}]
             if open_pts:
                 ax.plot([p[0] for p in open_pts], [p[1] for p in open_pts], linestyle="none", marker="o",
                         mfc="none", color=colors[branch], label=f"{branch}, {label}: not converged (stopped early)")
