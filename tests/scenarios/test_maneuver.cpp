@@ -263,13 +263,22 @@ namespace proprotor::scenarios {
 namespace {
 
 TEST(HvFile, ShippedSweepLoadsAndBadInputIsNamed) {
-  const HvSweep s = LoadHvSweep(std::string(PROPROTOR_SOURCE_DIR) + "/scenarios/hv/xv15.yaml");
-  EXPECT_GE(s.speeds_kt.size(), 8u);  // issue 6: at least 8 speeds
-  ASSERT_EQ(s.modes.size(), 2u);
-  EXPECT_EQ(s.modes[0].name, "helicopter");
-  EXPECT_EQ(s.modes[1].name, "dnac");
-  for (const HvMode& m : s.modes)
-    for (const std::string& f : {m.rto_lower, m.rto_upper, m.cto}) EXPECT_NO_THROW(LoadManeuver(f)) << f;
+  // The XV-15's sweep and the ERICA-like one, each on its own vehicle's maneuvers.
+  for (const std::string vehicle : {"xv15", "erica"}) {
+    SCOPED_TRACE(vehicle);
+    const HvSweep s = LoadHvSweep(std::string(PROPROTOR_SOURCE_DIR) + "/scenarios/hv/" + vehicle + ".yaml");
+    EXPECT_EQ(s.name, vehicle);
+    EXPECT_GE(s.speeds_kt.size(), 8u);  // issue 6: at least 8 speeds
+    ASSERT_EQ(s.modes.size(), 2u);
+    EXPECT_EQ(s.modes[0].name, "helicopter");
+    EXPECT_EQ(s.modes[1].name, "dnac");
+    for (const HvMode& m : s.modes)
+      for (const std::string& f : {m.rto_lower, m.rto_upper, m.cto}) {
+        Maneuver man;
+        ASSERT_NO_THROW(man = LoadManeuver(f)) << f;
+        EXPECT_EQ(man.vehicle_file.find("erica") != std::string::npos, vehicle == "erica") << f;
+      }
+  }
   const std::string dir = ::testing::TempDir();
   auto expect_error = [&](const std::string& file, const std::string& text, const std::string& needle) {
     SCOPED_TRACE(file);
