@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Issue 6 validation (long, so not in the test suite: rto_lower converges cold in ~8 min on 2
-# cores; rto_upper and cto stop at their 1-h limit and converge over reruns, 256 and 145
-# iterations, 3.7 h and 2.5 h on one thread; docs/maneuvers.md "Status"): solves the shipped
-# hover maneuvers with DSMS at their default settings, then runs the test that reads each written
-# maneuver.csv and checks every terminal and path bound of the file
+# Issue 6 validation (long, so not in the test suite: rto_lower took 57 iterations, 456 s on 2
+# cores cold; rto_upper and cto stop at their 1-h limit and reach their acceptable points over
+# warm-started reruns, 256 and 145 iterations, 3.7 h and 2.5 h on one thread; docs/maneuvers.md
+# "Status"): solves the shipped hover maneuvers with DSMS at their default settings, then runs
+# the test that reads each written maneuver.csv and checks every terminal and path bound of the file
 # (ManeuverValidation.ShippedHoverManeuversMeetEveryBoundInTheirCsv).
 #   scripts/validate_maneuvers.sh [OUT_DIR] [names, default rto_lower,rto_upper,cto]
 # Needs a build (scripts/build.sh). A maneuver whose summary.json already says converged or
