@@ -3,8 +3,8 @@
 # scaled from the XV-15 and the AW609; not the paper's FLIGHTLAB ERICA), for the comparison with the
 # paper's figures 3-4 (docs/maneuvers.md). The same sweep as xv15.yaml on the erica_*.yaml
 # maneuvers (live engine at its 30-s OEI rating). `proprotor hv scenarios/hv/erica.yaml`
-# (resumable: rerun to continue). No ERICA-like point has converged yet: the hover ones ran 0.5-3 h on one thread and stopped at
-# their limits (docs/maneuvers.md, comparison table).
+# (resumable: rerun to continue). No ERICA-like point has converged yet: the hover ones ran
+# 0.5-3 h on one thread and stopped at their limits (docs/maneuvers.md, comparison table).
 name: erica
 description: ERICA-like (approximate) one-engine-inoperative H-V diagram, helicopter mode and DNAC
 speeds_kt: [0, 10, 20, 30, 40, 50, 60, 70]
