@@ -163,7 +163,24 @@ class Sweep {
       if (!m.rto_upper.empty()) chains_.push_back({&m, "upper_rto", m.rto_upper});
       if (!m.cto.empty()) chains_.push_back({&m, "upper_cto", m.cto});
     }
-    for (const Chain& c : chains_) (void)LoadManeuver(c.file);  // bad files fail here, not in a worker
+    // Bad files fail here, not in a worker. A row of hv.csv solved with another maneuver than the
+    // file now names for its branch (hv.yaml edited since) is not this sweep's: it is solved again.
+    std::map<std::pair<std::string, bool>, std::string> names;  // (branch, dnac) -> maneuver name
+    for (const Chain& c : chains_) names[{c.branch, c.mode->name == "dnac"}] = LoadManeuver(c.file).name;
+    for (auto it = rows_.begin(); it != rows_.end();) {
+      const HvRow& r = it->second;
+      auto named = [&](const std::string& b) {
+        const auto n = names.find({b, r.dnac});
+        return n != names.end() && n->second == r.maneuver;
+      };
+      if (r.branch == "upper" ? named("upper_rto") || named("upper_cto") : named(r.branch)) {
+        ++it;
+        continue;
+      }
+      out_ << "hv: " << csv_ << ": the " << r.branch << (r.dnac ? " DNAC" : "") << " row at " << r.speed_kt
+           << " kt is of maneuver '" << r.maneuver << "', not of this sweep's file: solved again\n";
+      it = rows_.erase(it);
+    }
     for (const HvMode& m : s_.modes)
       for (double v : s_.speeds_kt) {
         for (const std::string& b : {std::string("lower"), std::string("upper_rto"), std::string("upper_cto")})
@@ -297,6 +314,18 @@ class Sweep {
 
   std::string PointDir(const std::string& maneuver, double v) const { return dir_ + "/points/" + Tag(maneuver, v); }
 
+  /// A point's solution.json, or nothing when there is none or it cannot be read (said on the
+  /// log): a damaged file costs that warm start, not the chain (mutex held).
+  std::optional<optim::SolveResult> ReadSolution(const std::string& path) {
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    try {
+      return ReadManeuverSolution(path);
+    } catch (const std::exception& e) {
+      out_ << "hv: " << e.what() << "; not used as a guess\n" << std::flush;
+      return std::nullopt;
+    }
+  }
+
   /// One solve of a point, written to out_dir; `result` empty when it threw.
   struct Solved {
     HvRow row;
@@ -347,6 +376,10 @@ class Sweep {
         // be solving in a parallel chain.
         if (c.branch != "lower" && !(done && Finished(done->status)))
           WaitForPoint(dnac, "lower", v, tag + " waits for the " + c.mode->name + " lower-branch point", lock);
+        // A DNAC point is not solved where the helicopter lower branch ended on its box (Ended):
+        // that point is waited for, so whether it is solved does not depend on the chains' timing.
+        if (dnac && !(done && Finished(done->status)))
+          WaitForPoint(false, "lower", v, tag + " waits for the helicopter lower-branch point", lock);
         if (InterruptFlag().load()) {
           out_ << "hv: interrupted; " << m.name << " starts no new point (a rerun resumes)\n" << std::flush;
           return;
@@ -360,16 +393,18 @@ class Sweep {
           ++skipped_;
           c.reached_kt = v;
           changed_.notify_all();
-          if (std::filesystem::exists(point_dir + "/solution.json")) previous = ReadManeuverSolution(point_dir + "/solution.json");
+          if (auto own = ReadSolution(point_dir + "/solution.json")) previous = std::move(own);
           continue;
         }
         ++running_;
         // A point stopped by its time or iteration limit or interrupted continues from where it
         // stopped (its own solution.json, multipliers and BFGS matrix included), not from the
         // neighbour again.
-        if (done && Resumable(done->status) && std::filesystem::exists(point_dir + "/solution.json")) {
-          previous = ReadManeuverSolution(point_dir + "/solution.json");
-          out_ << "hv: " << tag << " continues from its " << done->status << " point\n" << std::flush;
+        if (done && Resumable(done->status)) {
+          if (auto own = ReadSolution(point_dir + "/solution.json")) {
+            previous = std::move(own);
+            out_ << "hv: " << tag << " continues from its " << done->status << " point\n" << std::flush;
+          }
         }
         // Every height up to the lower branch lands (its flights), so a minimization of H(0) that
         // gets there has left the upper branch for those landings (the XV-15 RTO upper at 10 kt,
@@ -405,22 +440,28 @@ class Sweep {
           if (worse && std::filesystem::exists(PointDir(h->maneuver, v) + "/solution.json"))
             seed = PointDir(h->maneuver, v) + "/solution.json";
         }
+        std::optional<optim::SolveResult> h;
         if (!seed.empty()) {
-          {
-            std::lock_guard<std::mutex> lock(mutex_);
-            out_ << std::fixed << std::setprecision(2) << "hv: " << tag << " " << point.row.status << " H0 "
-                 << point.row.H0_m << " m, not better than the helicopter mode: solved again from " << seed << '\n'
-                 << std::defaultfloat << std::setprecision(6) << std::flush;
-          }
-          const optim::SolveResult h = ReadManeuverSolution(seed);
-          Solved again = Solve(vehicle, mv, c.branch, dnac, v, &h, point_dir + "_from_helicopter");
+          std::lock_guard<std::mutex> lock(mutex_);
+          out_ << std::fixed << std::setprecision(2) << "hv: " << tag << " " << point.row.status << " H0 "
+               << point.row.H0_m << " m, not better than the helicopter mode: solved again from " << seed << '\n'
+               << std::defaultfloat << std::setprecision(6) << std::flush;
+          h = ReadSolution(seed);
+        }
+        if (h) {
+          Solved again = Solve(vehicle, mv, c.branch, dnac, v, &*h, point_dir + "_from_helicopter");
           const bool better = Finished(again.row.status) &&
                               (!Finished(point.row.status) || mv.initial_height_sign * (again.row.H0_m - point.row.H0_m) < 0);
           const int iterations = point.row.iterations + again.row.iterations;
           const double wall_s = point.row.wall_s + again.row.wall_s;
           if (better) {
-            WriteManeuverResult(point_dir, vehicle, mv, *again.result);
-            point = std::move(again);
+            try {
+              WriteManeuverResult(point_dir, vehicle, mv, *again.result);
+              point = std::move(again);
+            } catch (const std::exception& e) {  // point_dir still holds the first solve, its row kept
+              std::lock_guard<std::mutex> lock(mutex_);
+              out_ << "hv: " << point_dir << ": " << e.what() << "; the first solve is kept\n" << std::flush;
+            }
           }
           point.row.iterations = iterations;
           point.row.wall_s = wall_s;

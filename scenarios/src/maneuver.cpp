@@ -28,6 +28,7 @@
 #include "proprotor/scenarios/vehicle_flow_map.h"
 #include "proprotor/scenarios/vehicle_loader.h"
 #include "proprotor/scenarios/version.h"
+#include "output_file.h"
 #include "scenario_file.h"
 #include "yaml_checked.h"
 
@@ -702,19 +703,15 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
   std::filesystem::create_directories(dir);
   std::vector<std::string> written;
   const optim::SolveResult& s = r.solve;
-  if (r.rows.rows() > 0) {
-    const std::string csv = dir + "/maneuver.csv";
-    std::ofstream c(csv);
-    if (!c) throw std::runtime_error("optimize: cannot write " + csv);
-    const auto& cols = TimeHistoryColumns();
-    for (size_t j = 0; j < cols.size(); ++j) c << (j ? "," : "") << cols[j];
-    c << '\n' << std::setprecision(10);
-    for (Eigen::Index i = 0; i < r.rows.rows(); ++i) {
-      for (Eigen::Index j = 0; j < r.rows.cols(); ++j) c << (j ? "," : "") << r.rows(i, j);
-      c << '\n';
-    }
-    written.push_back(csv);
-  }
+  // A result without a time history or knots (a failed trim) leaves an earlier solve's files in
+  // a reused directory as they are: they may be what a user continues from (summary.json, always
+  // written, says which solve it describes).
+  auto write_if = [&](const std::string& name, bool have, const auto& text) {
+    if (!have) return;
+    WriteTextFile(dir + "/" + name, text());
+    written.push_back(dir + "/" + name);
+  };
+  write_if("maneuver.csv", r.rows.rows() > 0, [&] { return TimeHistoryCsv(r.rows); });
   nlohmann::json summary = {
       {"command", "optimize"},
       {"maneuver", m.name},
@@ -753,9 +750,9 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
       {"trim", {{"converged", r.trim.converged}, {"residual", r.trim.residual}, {"power_W", r.trim.total_power_W},
                 {"pitch_deg", r.trim.pitch_rad / kDeg}}},
       {"versions", {{"proprotor_scenarios", version()}}}};
-  std::ofstream(dir + "/summary.json") << summary.dump(2) << '\n';
+  WriteTextFile(dir + "/summary.json", summary.dump(2) + "\n");
   written.push_back(dir + "/summary.json");
-  if (s.knot_values.size() > 0) {
+  write_if("solution.json", s.knot_values.size() > 0, [&] {
     nlohmann::json sol = {{"maneuver", m.name},
                           {"method", optim::to_string(s.method)},
                           {"final_time_s", s.final_time},
@@ -774,9 +771,8 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
     sol["knot_tau"] = vec(s.knot_tau);
     sol["variable_names"] = s.variable_names;
     sol["constraint_names"] = s.constraint_names;
-    std::ofstream(dir + "/solution.json") << sol.dump() << '\n';
-    written.push_back(dir + "/solution.json");
-  }
+    return sol.dump() + "\n";
+  });
   // Bounds for the plots (scripts/plot_simulation.py --bounds).
   nlohmann::json bounds = {{"events", {{{"time_s", m.aircraft.propulsion.failure.time_s}, {"label", "engine failure"}}}}};
   auto pair = [](double lo, double hi) {
@@ -785,7 +781,7 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
   };
   for (const ManeuverBound& b : r.path) bounds[b.quantity]["path"] = pair(b.lower, b.upper);
   for (const ManeuverBound& b : m.terminal) bounds[b.quantity]["terminal"] = pair(b.lower, b.upper);
-  std::ofstream(dir + "/plot_bounds.json") << bounds.dump(2) << '\n';
+  WriteTextFile(dir + "/plot_bounds.json", bounds.dump(2) + "\n");
   written.push_back(dir + "/plot_bounds.json");
   return written;
 }

@@ -7,8 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iomanip>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -19,6 +17,7 @@
 #include "proprotor/scenarios/units.h"
 #include "proprotor/scenarios/vehicle_loader.h"
 #include "proprotor/scenarios/version.h"
+#include "output_file.h"
 #include "scenario_file.h"
 #include "yaml_checked.h"
 
@@ -436,21 +435,11 @@ std::vector<std::string> WriteSimulationResult(const std::string& dir, const mul
   std::filesystem::create_directories(dir);
   std::vector<std::string> written;
   const std::string csv_path = dir + "/simulation.csv";
-  {
-    std::ofstream c(csv_path);
-    if (!c) throw std::runtime_error("simulate: cannot write " + csv_path);
-    const auto& cols = TimeHistoryColumns();
-    for (size_t j = 0; j < cols.size(); ++j) c << (j ? "," : "") << cols[j];
-    c << '\n' << std::setprecision(10);
-    for (Eigen::Index i = 0; i < r.rows.rows(); ++i) {
-      for (Eigen::Index j = 0; j < r.rows.cols(); ++j) c << (j ? "," : "") << r.rows(i, j);
-      c << '\n';
-    }
-  }
+  WriteTextFile(csv_path, TimeHistoryCsv(r.rows));
   written.push_back(csv_path);
   const multibody::FlightControlMixer mixer(vehicle);
   nlohmann::json trim_doc = {{"command", "simulate"}, {"vehicle", vehicle.name}, {"points", {TrimPointJson(vehicle, mixer, trim)}}};
-  std::ofstream(dir + "/trim.json") << trim_doc.dump(2) << '\n';
+  WriteTextFile(dir + "/trim.json", trim_doc.dump(2) + "\n");
   written.push_back(dir + "/trim.json");
   auto column = [&](const std::string& name) {
     const auto& cols = TimeHistoryColumns();
@@ -496,7 +485,7 @@ std::vector<std::string> WriteSimulationResult(const std::string& dir, const mul
                        {"wall_time_s", r.wall_time_s},
                        {"realtime_factor", r.realtime_factor}};
   summary["versions"] = {{"proprotor_scenarios", version()}};
-  std::ofstream(dir + "/summary.json") << summary.dump(2) << '\n';
+  WriteTextFile(dir + "/summary.json", summary.dump(2) + "\n");
   written.push_back(dir + "/summary.json");
   return written;
 }
@@ -525,7 +514,7 @@ int RunSimulateCommand(const std::vector<std::string>& args, std::ostream& out) 
     nlohmann::json bounds = {{"events", nlohmann::json::array()}};
     if (sc.aircraft.propulsion.failure.enabled)
       bounds["events"].push_back({{"time_s", sc.aircraft.propulsion.failure.time_s}, {"label", "engine failure"}});
-    std::ofstream(dir + "/plot_bounds.json") << bounds.dump(2) << '\n';
+    WriteTextFile(dir + "/plot_bounds.json", bounds.dump(2) + "\n");
     if (RunPlotScript("plot_simulation.py", {dir + "/simulation.csv", dir, "--title", sc.name, "--bounds",
                                              dir + "/plot_bounds.json"}) != 0)
       out << "warning: plotting failed (scripts/plot_simulation.py needs python3-matplotlib); the CSV is complete\n";

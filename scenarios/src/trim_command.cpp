@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "proprotor/scenarios/units.h"
 #include "proprotor/scenarios/vehicle_loader.h"
 #include "proprotor/scenarios/version.h"
+#include "output_file.h"
 
 namespace proprotor::scenarios {
 
@@ -132,9 +132,7 @@ int RunTrimCommand(const std::vector<std::string>& args, std::ostream& out) {
          << r.iterations << " iterations" << (r.converged ? "" : " (" + r.message + ")") << '\n';
     out << line.str() << std::flush;
     doc["points"].push_back(TrimPointJson(vehicle, mixer, r));
-    std::ofstream f(path);  // rewritten after each point: a long list loses nothing on failure
-    if (!f) throw std::runtime_error("trim: cannot write " + path);
-    f << doc.dump(2) << '\n';
+    WriteTextFile(path, doc.dump(2) + "\n");  // rewritten after each point: a long list loses nothing on failure
   }
   out << "wrote " << path << '\n';
   return failures == 0 ? 0 : 1;

@@ -787,6 +787,36 @@ TEST(HvSweepRun, AnUpperPointIsSearchedAboveTheLowerBranch) {
   EXPECT_EQ(written.find("\n20,"), std::string::npos) << written;
 }
 
+// A row of hv.csv solved with another maneuver than the sweep's file now names (hv.yaml edited
+// since) is not taken as done: its point is solved again. A finished point whose solution.json is
+// damaged (cut by a full disk, say) costs the next point its warm start, not the chain: the
+// 10-kt point is solved from its cold guess (0 iterations: an evaluation) and recorded.
+TEST(HvSweepRun, ARowOfAnotherManeuverIsSolvedAgainAndADamagedSolutionOnlyCostsItsWarmStart) {
+  const std::string dir = ::testing::TempDir() + "hv_other_maneuver/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "out/points/reduced_rto_0kt");
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(0, 1.0);
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10]\nparallel_chains: 1\n"
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
+  const std::string csv = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
+                          "0,lower,0,converged,12,reduced_rto,1,5,10,\n"
+                          "10,lower,0,converged,30,old_rto,1,5,10,\n";
+  std::ofstream(dir + "out/hv.csv") << csv;
+  std::ofstream(dir + "out/points/reduced_rto_0kt/solution.json") << "{\"final_time_s\": 1, \"initial_st";
+  std::ostringstream log;
+  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, log), 1) << log.str();  // 10 kt stopped
+  EXPECT_NE(log.str().find("the lower row at 10 kt is of maneuver 'old_rto', not of this sweep's file: solved again"),
+            std::string::npos)
+      << log.str();
+  EXPECT_NE(log.str().find("not a solution.json written by proprotor optimize"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("; not used as a guess"), std::string::npos) << log.str();
+  std::ifstream f(dir + "out/hv.csv");
+  std::stringstream written;
+  written << f.rdbuf();
+  EXPECT_EQ(written.str().rfind(csv + "10,lower,0,iteration_limit,", 0), 0u) << written.str() << log.str();
+  EXPECT_NE(written.str().find(",reduced_rto,", csv.size()), std::string::npos) << written.str();
+}
+
 // A DNAC point that fails, or ends worse than the finished helicopter point of the same speed and
 // branch, is solved again from the helicopter solution (DNAC can hold the nacelles at the trim's
 // angle, so the helicopter flight is feasible for it). The chains run side by side
@@ -814,7 +844,8 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   };
   const nlohmann::json helicopter = summary("reduced_rto_0kt");
   ASSERT_EQ(helicopter.at("status"), "converged") << out;
-  EXPECT_NE(out.find("reduced_rto_dnac_0kt waits for the helicopter point at 0 kt"), std::string::npos) << out;
+  // The DNAC chain waits for the helicopter lower point before it starts its own (the box test).
+  EXPECT_NE(out.find("reduced_rto_dnac_0kt waits for the helicopter lower-branch point at 0 kt"), std::string::npos) << out;
   EXPECT_NE(out.find("not better than the helicopter mode: solved again from " + dir + "out/points/reduced_rto_0kt/solution.json"),
             std::string::npos)
       << out;

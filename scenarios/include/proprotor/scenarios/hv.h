@@ -12,7 +12,11 @@
 /// converged, so an interrupted sweep resumes. The upper-branch points of a mode are searched
 /// above its lower point at the same speed (every height up to it lands). A chain stops at the
 /// first speed where its mode's lower branch is at or above the upper branch (the branches have
-/// met) or above one where the lower branch ended on its file's H0_max bound.
+/// met) or above one where the lower branch ended on its file's H0_max bound. The lower chain
+/// sees only the upper rows already recorded when it gets to a speed (it does not wait for the
+/// upper points, which wait for it), so a fresh sweep may solve lower points past the speed where
+/// the branches meet; a DNAC chain waits for the helicopter lower point at each speed. A row of
+/// hv.csv of another maneuver than the file names for its branch is solved again.
 #include <iosfwd>
 #include <string>
 #include <vector>
