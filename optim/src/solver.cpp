@@ -463,6 +463,13 @@ std::string carry_warm_start(const SolveResult& previous, const OptimalControlPr
       ++nv;
     }
   std::ostringstream say;
+  if (nc + nv == 0) {  // nothing in common: all-zero multipliers would still make a full warm start
+    options->warm_start_constraint_multipliers.resize(0);
+    options->warm_start_lower_bound_multipliers.resize(0);
+    options->warm_start_upper_bound_multipliers.resize(0);
+    say << "no constraint or variable in common: neither multipliers nor matrix carried";
+    return say.str();
+  }
   say << "multipliers of " << nc << "/" << m << " constraints and " << nv << "/" << n << " variables";
   const bool dense = options->hessian == HessianApproximation::kDenseBfgs || options->hessian == HessianApproximation::kDenseSr1;
   if (dense && previous.hessian.rows() == static_cast<Eigen::Index>(previous.variable_names.size())) {
@@ -655,10 +662,12 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
   double J = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd g;
   bool ok = false;
+  std::string why;  // of a failed re-evaluation or time history, for the result's message
   try {
     ok = tr.evaluate(z, &J, &g);
+    if (!ok) why = tr.message();
   } catch (const std::exception& e) {
-    ok = false;
+    why = e.what();
   }
   if (ok) {
     result.objective = J;
@@ -675,14 +684,19 @@ SolveResult solve(const OptimalControlProblem& problem, const FlowMap& flow,
     try {
       if (!tr.trajectory(z, options.trajectory_samples_per_arc, &result.trajectory,
                          options.trajectory_sample_interval))
-        result.trajectory = Trajectory{};
-    } catch (const std::exception&) {
+        why = tr.message();
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (!why.empty()) {
       result.trajectory = Trajectory{};
+      result.message += "; no time history at the returned point: " + why;
     }
   } else {
     result.objective = std::numeric_limits<double>::quiet_NaN();
     result.constraint_violation = std::numeric_limits<double>::infinity();
     if (result.success()) result.status = SolveStatus::kIntegratorFailure;
+    result.message += "; the returned point could not be evaluated: " + why;
   }
   result.wall_seconds.trajectory = seconds_since(t_traj);
   const EvaluationCounters end = tr.counters();

@@ -602,7 +602,8 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     say(s.str());
   }
   res.solve = optim::solve(p, flow, so, guess);
-  res.initial_height_m = res.solve.initial_state.size() > iz ? -res.solve.initial_state[iz] : 0.0;
+  // NaN, not a height, when the returned point could not be evaluated (the message says why).
+  res.initial_height_m = res.solve.initial_state.size() > iz ? -res.solve.initial_state[iz] : NAN;
 
   // 6. The time history and the constraints checked on it.
   const optim::Trajectory& tr = res.solve.trajectory;
@@ -615,7 +616,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       const int j = ColumnIndex(b.quantity);
       for (Eigen::Index i = from; i < res.rows.rows(); ++i) {
         const double v = res.rows(i, j);
-        const double e = std::max(b.lower - v, v - b.upper);
+        const double e = std::isfinite(v) ? std::max(b.lower - v, v - b.upper) : INFINITY;  // NaN passes no bound
         if (e > res.history_violation) {
           res.history_violation = e;
           res.worst_constraint = b.quantity;
@@ -639,13 +640,16 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         const Eigen::Index r = NearestRow(res.rows.col(0), t);
         tm.value += res.rows(r, j) / static_cast<double>(taus.size());
       }
-      const double e = std::max(b.lower - tm.value, tm.value - b.upper);
+      const double e = std::isfinite(tm.value) ? std::max(b.lower - tm.value, tm.value - b.upper) : INFINITY;
       if (e > res.history_violation) {
         res.history_violation = e;
         res.worst_constraint = b.quantity + " (mean)";
       }
       res.terminal_means.push_back(tm);
     }
+  } else {  // nothing to check is not a clean history (the solver's message says why)
+    res.history_violation = INFINITY;
+    res.worst_constraint = "no time history";
   }
   res.on_bound = BoxBoundsReached(m, res.initial_height_m, res.solve.final_time);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -715,6 +719,7 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
   nlohmann::json summary = {
       {"command", "optimize"},
       {"maneuver", m.name},
+      {"description", m.description},
       {"maneuver_file", m.source_file},
       {"vehicle", vehicle.name},
       {"vehicle_file", m.vehicle_file},
@@ -815,6 +820,25 @@ optim::SolveResult ReadManeuverSolution(const std::string& path) {
     }
   } catch (const std::exception& e) {
     throw InputError(path, "", 0, 0, std::string("not a solution.json written by proprotor optimize (") + e.what() + ")");
+  }
+  // The parts must fit each other (a warm start indexes one by the other).
+  auto expect = [&](const char* key, Eigen::Index got, Eigen::Index want, const char* what) {
+    if (got != want)
+      throw InputError(path, key, 0, 0,
+                       "has " + std::to_string(got) + " entries, expected " + std::to_string(want) + " (" + what + ")");
+  };
+  const auto nv = static_cast<Eigen::Index>(s.variable_names.size()), nc = static_cast<Eigen::Index>(s.constraint_names.size());
+  if (s.knot_tau.size() > 0) expect("knot_tau", s.knot_tau.size(), s.knot_values.cols(), "one per knot_values column");
+  if (s.node_states.size() > 0) expect("node_states", s.node_states.rows(), s.initial_state.size(), "rows: one per initial_state entry");
+  if (s.constraint_multipliers.size() > 0) {
+    if (nv == 0) throw InputError(path, "variable_names", 0, 0, "missing: the multipliers cannot be matched without the names");
+    expect("constraint_multipliers", s.constraint_multipliers.size(), nc, "one per constraint_names entry");
+    expect("lower_bound_multipliers", s.lower_bound_multipliers.size(), nv, "one per variable_names entry");
+    expect("upper_bound_multipliers", s.upper_bound_multipliers.size(), nv, "one per variable_names entry");
+  }
+  if (s.hessian.size() > 0) {
+    expect("hessian", s.hessian.cols(), s.hessian.rows(), "columns: a square matrix");
+    if (nv > 0) expect("hessian", s.hessian.rows(), nv, "rows: one per variable_names entry");
   }
   return s;
 }

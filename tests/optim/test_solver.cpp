@@ -125,6 +125,15 @@ TEST(Solver, WarmStartFromPreviousSolution) {
   EXPECT_EQ(other.warm_start_hessian.size(), 0);
   auto finer = examples::brachistochrone(5, 4, 25);
   EXPECT_NE(carry_warm_start(dcold, finer.ocp, *finer.flow, &d).find("grid"), std::string::npos);
+  // No name in common: no multipliers at all (all-zero ones would still start Ipopt's full warm
+  // start, at mu 1e-6 with the variables pushed to their bounds), so a primal warm start.
+  SolveResult renamed = dcold;
+  for (auto& name : renamed.variable_names) name += "'";
+  for (auto& name : renamed.constraint_names) name += "'";
+  SolverOptions none = d;
+  EXPECT_EQ(carry_warm_start(renamed, p.ocp, *p.flow, &none), "no constraint or variable in common: neither multipliers nor matrix carried");
+  EXPECT_EQ(none.warm_start_constraint_multipliers.size(), 0);
+  EXPECT_EQ(none.warm_start_lower_bound_multipliers.size(), 0);
   d.warm_start_hessian = Eigen::MatrixXd::Identity(2, 2);  // not the NLP's size
   EXPECT_THROW(solve(p.ocp, *p.flow, d), std::invalid_argument);
   // An indefinite matrix (e.g. an SR1 result) is rejected before solving, not thrown from inside

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -512,9 +513,29 @@ TEST(ManeuverSolve, ReducedHoverRejectedTakeOffMeetsItsBoundsInTheCsv) {
     EXPECT_EQ(back.upper_bound_multipliers, r.solve.upper_bound_multipliers);
     EXPECT_EQ(back.hessian.size(), 0);  // this problem uses Ipopt's L-BFGS
     ManeuverResult with_matrix = r;
-    with_matrix.solve.hessian = Eigen::MatrixXd::Identity(3, 3) * 0.1 + Eigen::MatrixXd::Constant(3, 3, 1.0 / 3.0);
+    const auto n = static_cast<Eigen::Index>(r.solve.variable_names.size());
+    with_matrix.solve.hessian = Eigen::MatrixXd::Identity(n, n) * 0.1 + Eigen::MatrixXd::Constant(n, n, 1.0 / 3.0);
     WriteManeuverResult(dir + "with_matrix/", LoadVehicle(m.vehicle_file), m, with_matrix);
     EXPECT_EQ(ReadManeuverSolution(dir + "with_matrix/solution.json").hessian, with_matrix.solve.hessian);
+    // Parts that do not fit each other are named (a warm start would index one by the other).
+    auto damaged = [&](const std::string& key, const std::function<void(nlohmann::json&)>& change) {
+      std::ifstream f(dir + "with_matrix/solution.json");
+      nlohmann::json j = nlohmann::json::parse(f);
+      change(j);
+      const std::string path = dir + "damaged_" + key + ".json";
+      std::ofstream(path) << j.dump();
+      try {
+        ReadManeuverSolution(path);
+        ADD_FAILURE() << key << " accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+      }
+    };
+    damaged("constraint_multipliers", [](nlohmann::json& j) { j["constraint_multipliers"].erase(0); });
+    damaged("upper_bound_multipliers", [](nlohmann::json& j) { j["upper_bound_multipliers"].push_back(0.0); });
+    damaged("hessian", [](nlohmann::json& j) { j["hessian"].erase(0); });
+    damaged("knot_tau", [](nlohmann::json& j) { j["knot_tau"].erase(0); });
     const ManeuverResult w = SolveManeuver(LoadVehicle(m.vehicle_file), m, &back);
     ASSERT_TRUE(w.solve.success()) << w.solve.brief_report();
     // H(0) moves with H(T_f) one to one, which each solve meets to the 1e-3 m constraint tolerance.

@@ -139,7 +139,9 @@ struct ManeuverResult {
   double guess_initial_height_m = std::numeric_limits<double>::quiet_NaN();
   double wall_time_s = 0.0;
   /// Max violation of the maneuver's terminal and path bounds in the written time history, in
-  /// each quantity's unit (0 when all hold); the solver's own constraint_violation is scaled.
+  /// each quantity's unit (0 when all hold; infinite at a non-finite sample, and when there is
+  /// no time history, worst_constraint "no time history"); the solver's own
+  /// constraint_violation is scaled.
   double history_violation = 0.0;
   std::string worst_constraint;  ///< the quantity of history_violation
   /// Per terminal bound with mean_revolutions > 0: its sample times (s, T_f first) and the mean
