@@ -137,6 +137,14 @@ int RunModes(const std::vector<std::string>& args, std::ostream& out) {
 
 }  // namespace
 
+bool FlagOption(const CliArguments& a, const std::string& name, bool fallback) {
+  const auto it = a.options.find(name);
+  if (it == a.options.end()) return fallback;
+  if (it->second != "0" && it->second != "1")
+    throw std::invalid_argument("--" + name + ": expected 0 or 1, got '" + it->second + "'");
+  return it->second == "1";
+}
+
 double ParseNumber(const std::string& text, const std::string& what) {
   size_t used = 0;
   double v = 0;

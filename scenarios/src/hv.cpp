@@ -37,7 +37,8 @@ HvSweep LoadHvSweep(const std::string& path) {
   if (root.Has("description")) (void)root.String("description");
   s.speeds_kt = root.NumberList("speeds_kt", Bounds::Closed(0, 350), "kt");
   for (size_t i = 1; i < s.speeds_kt.size(); ++i)
-    if (!(s.speeds_kt[i] > s.speeds_kt[i - 1])) root.FailElement("speeds_kt", i, "expected increasing speeds");
+    if (!(s.speeds_kt[i] > s.speeds_kt[i - 1]))
+      root.FailElement("speeds_kt", i, "expected increasing speeds (after " + yaml::FormatNumber(s.speeds_kt[i - 1]) + " kt)");
   if (root.Has("parallel_chains"))
     s.parallel_chains = static_cast<int>(root.Integer("parallel_chains", Bounds::Closed(1, 64), ""));
   const MapReader modes = root.Map("modes");
@@ -509,6 +510,7 @@ class Sweep {
 
 int RunHvCommand(const std::vector<std::string>& args, std::ostream& out) {
   const CliArguments a = ParseCliArguments(args, {"out", "plots"}, "hv");
+  const bool plots = FlagOption(a, "plots", true);  // checked before the run, not after it
   if (a.positional.size() != 1)
     throw std::invalid_argument("hv: expected one sweep file, got " + std::to_string(a.positional.size()) +
                                 " positional arguments");
@@ -522,7 +524,7 @@ int RunHvCommand(const std::vector<std::string>& args, std::ostream& out) {
   Sweep sweep(s, dir, out);
   const int rc = sweep.Run();
   out << "wrote " << dir << "/hv.csv\n";
-  if (!(a.options.count("plots") && a.options.at("plots") == "0")) {
+  if (plots) {
     if (RunPlotScript("plot_hv.py", {dir + "/hv.csv", dir + "/hv.png", "--title", s.name}) != 0)
       out << "warning: plotting failed (scripts/plot_hv.py needs python3-matplotlib); hv.csv is complete\n";
     else

@@ -67,7 +67,8 @@ std::vector<ManeuverBound> ReadBounds(const yaml::MapReader& m, bool path) {
       mb.lower = b.NumberOr("lower", -optim::kInfinity, Bounds::Any(), unit);
       mb.upper = b.NumberOr("upper", optim::kInfinity, Bounds::Any(), unit);
       if (!(b.Has("lower") || b.Has("upper"))) b.FailHere("expected 'value', or 'lower' and/or 'upper' (" + unit + ")");
-      if (mb.lower > mb.upper) b.Fail("upper", "expected upper >= lower");
+      if (mb.lower > mb.upper)
+        b.Fail("upper", "expected upper >= lower (" + yaml::FormatNumber(mb.lower) + " " + unit + ")");
     }
     if (path && b.Has("from_initial")) mb.from_initial = b.Bool("from_initial");
     if (path && b.Has("samples_per_arc"))
@@ -150,7 +151,7 @@ Maneuver LoadManeuver(const std::string& path) {
     const MapReader h = root.Map("initial_height");
     m.initial_height_sign = h.Choice("objective", {"maximize", "minimize"}) == "maximize" ? -1.0 : 1.0;
     m.initial_height_lower_m = h.Number("lower_m", Bounds::NonNegative(), "m");
-    m.initial_height_upper_m = h.Number("upper_m", Bounds::Positive(), "m");
+    m.initial_height_upper_m = h.Number("upper_m", Bounds::Closed(m.initial_height_lower_m, 1e5), "m");
     m.initial_height_guess_m = h.Number("guess_m", Bounds::Closed(m.initial_height_lower_m, m.initial_height_upper_m), "m");
     h.Finish();
   }
@@ -171,7 +172,9 @@ Maneuver LoadManeuver(const std::string& path) {
       mc.name = ch.name;
       mc.lower = k.Number("lower_" + u, Bounds::Closed(ch.lower, ch.upper), u == "pct" ? "%" : u) * ch.factor;
       mc.upper = k.Number("upper_" + u, Bounds::Closed(ch.lower, ch.upper), u == "pct" ? "%" : u) * ch.factor;
-      if (mc.upper <= mc.lower) k.Fail("upper_" + u, "expected upper > lower");
+      if (mc.upper <= mc.lower)
+        k.Fail("upper_" + u, "expected upper_" + u + " > lower_" + u + " (" + yaml::FormatNumber(mc.lower / ch.factor) + " " +
+                                 (u == "pct" ? "%" : u) + ")");
       mc.rate_weight = k.Number("rate_weight", Bounds::NonNegative(), "m per (unit/s)^2");
       k.Finish();
       m.controls.push_back(mc);
@@ -436,10 +439,10 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       bc.mean_window_tau = b.mean_revolutions * 2 * M_PI / res.trim.rotor_speed_radps / m.final_time_guess_s;
       if (!(bc.mean_window_tau <= 1.0 / m.arcs)) {
         std::ostringstream why;
-        why << "maneuver " << m.name << ": the terminal " << b.quantity << " mean over " << b.mean_revolutions << " rev ("
-            << bc.mean_window_tau * m.final_time_guess_s << " s) is longer than the last arc ("
-            << m.final_time_guess_s / m.arcs << " s at the T_f guess): expected fewer revolutions or arcs";
-        throw std::invalid_argument(why.str());
+        why << "the mean over " << b.mean_revolutions << " rev (" << bc.mean_window_tau * m.final_time_guess_s
+            << " s at the trim's rotor speed) is longer than the last arc (" << m.final_time_guess_s / m.arcs
+            << " s at the T_f guess): expected fewer revolutions or arcs";
+        throw InputError(m.source_file, "terminal." + b.quantity + ".mean_revolutions", 0, 0, why.str());
       }
     }
     p.boundary_constraints.push_back(bc);
@@ -845,6 +848,7 @@ optim::SolveResult ReadManeuverSolution(const std::string& path) {
 
 int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) {
   const CliArguments a = ParseCliArguments(args, {"method", "speed-kt", "out", "guess", "plots", "verbose"}, "optimize");
+  const bool plots = FlagOption(a, "plots", true);  // checked before the run, not after it
   if (a.positional.size() != 1)
     throw std::invalid_argument("optimize: expected one maneuver file, got " + std::to_string(a.positional.size()) +
                                 " positional arguments");
@@ -852,7 +856,8 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   if (a.options.count("method")) m.method = MethodFromName(a.options.at("method"));
   if (a.options.count("speed-kt")) {
     const double v = ParseNumber(a.options.at("speed-kt"), "--speed-kt (kt)");
-    if (v < 0 || v > 350) throw std::invalid_argument("--speed-kt: expected an airspeed in [0, 350] kt");
+    if (v < 0 || v > 350)
+      throw std::invalid_argument("--speed-kt: expected an airspeed in [0, 350] kt, got " + a.options.at("speed-kt"));
     m.trim.speed_mps = v * kKnot;
   }
   const multibody::VehicleConfig vehicle = LoadVehicle(m.vehicle_file);
@@ -862,7 +867,7 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   optim::SolveResult previous;
   const bool warm = a.options.count("guess") > 0;
   if (warm) previous = ReadManeuverSolution(a.options.at("guess"));
-  const bool verbose = a.options.count("verbose") && a.options.at("verbose") != "0";
+  const bool verbose = FlagOption(a, "verbose", false);
   InstallInterruptHandler();
   const ManeuverResult r = SolveManeuver(vehicle, m, warm ? &previous : nullptr, verbose ? &out : nullptr);
   out << "optimize " << m.name << " at " << m.trim.speed_mps / kKnot << " kt: " << r.solve.brief_report() << '\n'
@@ -875,7 +880,7 @@ int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out) 
   for (const std::string& b : r.on_bound)
     out << "on the file's " << b << " bound: this H0 is the box's, not the maneuver's (a wider bound may move it)\n";
   for (const auto& p : WriteManeuverResult(dir, vehicle, m, r)) out << "wrote " << p << '\n';
-  if (!(a.options.count("plots") && a.options.at("plots") == "0") && r.rows.rows() > 1) {
+  if (plots && r.rows.rows() > 1) {
     if (RunPlotScript("plot_simulation.py", {dir + "/maneuver.csv", dir, "--title", m.name, "--bounds",
                                              dir + "/plot_bounds.json", "--prefix", "maneuver"}) != 0)
       out << "warning: plotting failed (scripts/plot_simulation.py needs python3-matplotlib); the CSV is complete\n";

@@ -492,6 +492,7 @@ std::vector<std::string> WriteSimulationResult(const std::string& dir, const mul
 
 int RunSimulateCommand(const std::vector<std::string>& args, std::ostream& out) {
   const CliArguments a = ParseCliArguments(args, {"out", "plots"}, "simulate");
+  const bool plots = FlagOption(a, "plots", true);  // checked before the run, not after it
   if (a.positional.size() != 1)
     throw std::invalid_argument("simulate: expected one scenario file, got " + std::to_string(a.positional.size()) +
                                 " positional arguments");
@@ -510,7 +511,7 @@ int RunSimulateCommand(const std::vector<std::string>& args, std::ostream& out) 
       << (r.message.empty() ? "" : ": " + r.message) << "; " << r.statistics.num_steps << " steps, " << r.rhs_evaluations
       << " RHS evaluations, " << r.wall_time_s << " s wall (" << r.realtime_factor << "x real time)\n";
   for (const auto& p : WriteSimulationResult(dir, vehicle, sc, trim, r)) out << "wrote " << p << '\n';
-  if (!(a.options.count("plots") && a.options.at("plots") == "0") && r.rows.rows() > 1) {
+  if (plots && r.rows.rows() > 1) {
     nlohmann::json bounds = {{"events", nlohmann::json::array()}};
     if (sc.aircraft.propulsion.failure.enabled)
       bounds["events"].push_back({{"time_s", sc.aircraft.propulsion.failure.time_s}, {"label", "engine failure"}});

@@ -80,6 +80,7 @@ int RunTrimCommand(const std::vector<std::string>& args, std::ostream& out) {
   const CliArguments a = ParseCliArguments(
       args, {"speed-kt", "nacelle-deg", "climb-fpm", "sideslip-deg", "height-ft", "altitude-ft", "induced-power-factor", "verbose", "out"},
       "trim");
+  const bool verbose = FlagOption(a, "verbose", false);
   if (a.positional.size() != 1)
     throw std::invalid_argument("trim: expected one vehicle file, got " + std::to_string(a.positional.size()) +
                                 " positional arguments");
@@ -115,7 +116,7 @@ int RunTrimCommand(const std::vector<std::string>& args, std::ostream& out) {
   for (double v_kt : speeds_kt) {
     c.speed_mps = v_kt * kKnot;
     TrimOptions to;
-    to.verbose = a.options.count("verbose") > 0;
+    to.verbose = verbose;
     const TrimResult r = TrimByContinuation(vehicle, ao, c, to, have_previous ? &previous : nullptr);
     if (r.converged) {
       previous = r;

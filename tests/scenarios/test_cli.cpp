@@ -79,6 +79,13 @@ TEST(Cli, BadArgumentsNameTheProblemAndReturnTwo) {
   err.str("");
   EXPECT_EQ(RunCli({"info", "/nonexistent/vehicle.yaml"}, out, err), 2);
   EXPECT_NE(err.str().find("/nonexistent/vehicle.yaml"), std::string::npos) << err.str();
+  // On/off options take 0 or 1, checked before any work (`--plots no` once still plotted).
+  err.str("");
+  EXPECT_EQ(RunCli({"optimize", std::string(PROPROTOR_SOURCE_DIR) + "/scenarios/maneuvers/rto_lower.yaml", "--plots", "no"}, out, err), 2);
+  EXPECT_NE(err.str().find("--plots: expected 0 or 1, got 'no'"), std::string::npos) << err.str();
+  err.str("");
+  EXPECT_EQ(RunCli({"trim", kVehicle, "--speed-kt", "0", "--verbose", "yes"}, out, err), 2);
+  EXPECT_NE(err.str().find("--verbose: expected 0 or 1, got 'yes'"), std::string::npos) << err.str();
 }
 
 }  // namespace

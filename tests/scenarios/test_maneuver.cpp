@@ -245,7 +245,9 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
   expect_error("no_controls.yaml", base + "controls: {}\n", "collective");
   expect_error("travel.yaml", base + "controls: {collective: {lower_pct: 0, upper_pct: 120, rate_weight: 1}}\n",
                "upper_pct");
-  expect_error("order.yaml", base + controls + "terminal: {VZ_mps: {lower: 3, upper: 1}}\n", "upper");
+  expect_error("order.yaml", base + controls + "terminal: {VZ_mps: {lower: 3, upper: 1}}\n", "expected upper >= lower (3 mps)");
+  expect_error("control_order.yaml", base + "controls: {collective: {lower_pct: 50, upper_pct: 40, rate_weight: 1}}\n",
+               "expected upper_pct > lower_pct (50 %)");
   expect_error("empty_bound.yaml", base + controls + "path: {NR_pct: {samples_per_arc: 4}}\n", "lower");
   expect_error("objective.yaml",
                "name: t\nvehicle: x.yaml\ntrim: {speed_kt: 0}\nengine_failure: {engine: right}\n"
@@ -255,6 +257,10 @@ TEST(ManeuverFile, BadInputNamesFileKeyAndValue) {
                "name: t\nvehicle: x.yaml\ntrim: {speed_kt: 0}\nengine_failure: {engine: right}\n"
                "initial_height: {objective: maximize, guess_m: 100, lower_m: 3.5, upper_m: 50}\n",
                "guess_m");
+  expect_error("height_order.yaml",
+               "name: t\nvehicle: x.yaml\ntrim: {speed_kt: 0}\nengine_failure: {engine: right}\n"
+               "initial_height: {objective: maximize, guess_m: 25, lower_m: 30, upper_m: 20}\n",
+               "upper_m");
 }
 
 }  // namespace
@@ -292,7 +298,7 @@ TEST(HvFile, ShippedSweepLoadsAndBadInputIsNamed) {
     }
   };
   expect_error("hv_order.yaml", "name: x\nspeeds_kt: [0, 20, 10]\nmodes: {helicopter: {rto_lower: a.yaml}}\n",
-               "increasing");
+               "expected increasing speeds (after 20 kt)");
   expect_error("hv_missing.yaml", "name: x\nspeeds_kt: [0]\nmodes: {helicopter: {rto_lower: nothere.yaml}}\n",
                "nothere.yaml");
   expect_error("hv_mode.yaml", "name: x\nspeeds_kt: [0]\nmodes: {autogyro: {rto_lower: a.yaml}}\n", "autogyro");

@@ -30,6 +30,10 @@ CliArguments ParseCliArguments(const std::vector<std::string>& args, const std::
 /// One finite number, e.g. "589" or "-3.5". @throws std::invalid_argument naming `what`.
 double ParseNumber(const std::string& text, const std::string& what);
 
+/// An on/off option (`--plots 0`, `--verbose 1`): 0 or 1, `fallback` when absent.
+/// @throws std::invalid_argument naming the option and its value otherwise.
+bool FlagOption(const CliArguments& a, const std::string& name, bool fallback);
+
 /// Comma-separated numbers, e.g. "0,300,589". @throws std::invalid_argument naming `what`.
 std::vector<double> ParseNumberList(const std::string& text, const std::string& what);
 
