@@ -42,13 +42,16 @@ const char* kUsage =
     "        [--induced-power-factor K] [--airfoils DIR] [--out DIR]\n"
     "        one rotor on a fixed hub (theta75 collective, deg) run to periodic steady state: rotor.json\n"
     "  trim  <vehicle.yaml> --speed-kt LIST [--nacelle-deg A] [--climb-fpm C] [--sideslip-deg B]\n"
-    "        [--height-ft H] [--altitude-ft A] [--induced-power-factor K] [--out DIR]\n"
+    "        [--height-ft H] [--altitude-ft A] [--induced-power-factor K] [--out DIR] [--verbose 0|1]\n"
     "        periodic free-flight trim at each airspeed of LIST (kt), by continuation: trim.json\n"
-    "  simulate <scenario.yaml> [--out DIR] [--plots 0]\n"
+    "  simulate <scenario.yaml> [--out DIR] [--plots 0|1]\n"
+    "        trim, then fly the scenario (pilot inputs, engine failure): simulation.csv, summary.json, PNGs\n"
     "  optimize <maneuver.yaml> [--method dsms|dms|dss] [--speed-kt V] [--out DIR] [--guess solution.json]\n"
-    "           [--plots 0] [--verbose 1]\n"
-    "  hv <hv.yaml> [--out DIR] [--plots 0]\n"
-    "        trim, then fly the scenario (pilot inputs, engine failure): simulation.csv, summary.json, PNGs\n";
+    "           [--plots 0|1] [--verbose 0|1]\n"
+    "        one-engine-inoperative maneuver as an optimal control problem (max/min H(0)): summary.json,\n"
+    "        maneuver.csv, solution.json (for --guess), PNGs; Ctrl-C stops after the iteration, keeping it\n"
+    "  hv <hv.yaml> [--out DIR] [--plots 0|1]\n"
+    "        Height-Velocity sweep over the file's speeds, resumable (a rerun skips finished points): hv.csv, hv.png\n";
 
 
 std::string Fixed(double v, int digits) {

@@ -5,6 +5,10 @@
 ///   proprotor modes <vehicle.yaml> --rpm LIST [--out DIR]
 ///   proprotor rotor <vehicle.yaml> --rotor right|left --rpm R --collective-deg C ... (rotor_driver.h)
 ///   proprotor bench shooting [--starts N] [--threads T] [--out DIR]          (bench_shooting.h)
+///   proprotor trim <vehicle.yaml> --speed-kt LIST ...                        (trim_command.h)
+///   proprotor simulate <scenario.yaml> [--out DIR] [--plots 0|1]             (simulation.h)
+///   proprotor optimize <maneuver.yaml> [--method M] [--speed-kt V] ...       (maneuver.h)
+///   proprotor hv <hv.yaml> [--out DIR] [--plots 0|1]                         (hv.h)
 /// Bad arguments print a message naming the argument and what was expected and return 2; a
 /// failed run returns 1.
 

@@ -191,11 +191,11 @@ std::vector<std::string> WriteManeuverResult(const std::string& dir, const multi
                                              const Maneuver& maneuver, const ManeuverResult& result);
 
 /// Reads a solution.json written by WriteManeuverResult into a SolveResult usable as `previous`.
-/// @throws InputError if the file is missing or malformed.
+/// @throws InputError if the file is missing or malformed, or its parts do not fit each other.
 optim::SolveResult ReadManeuverSolution(const std::string& path);
 
 /// `proprotor optimize <maneuver.yaml> [--method dsms|dms|dss] [--speed-kt V] [--out DIR]
-/// [--guess solution.json] [--plots 0]`.
+/// [--guess solution.json] [--plots 0|1] [--verbose 0|1]` (--verbose 1: Ipopt's iteration log).
 int RunOptimizeCommand(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace proprotor::scenarios
