@@ -99,8 +99,9 @@ std::string RowText(const HvRow& r) {
   return s.str();
 }
 
-/// The rows of an hv.csv; `old_header` set when it has the header without on_bound.
-std::vector<HvRow> ReadRows(const std::string& path, bool* old_header) {
+/// The rows of an hv.csv; `old_header` set when it has the header without on_bound; `skipped`
+/// the line numbers that are not rows (one cut by an interruption, an edit).
+std::vector<HvRow> ReadRows(const std::string& path, bool* old_header, std::vector<int>* skipped) {
   std::vector<HvRow> rows;
   std::ifstream f(path);
   std::string line;
@@ -110,13 +111,16 @@ std::vector<HvRow> ReadRows(const std::string& path, bool* old_header) {
   if (line != kHeader && !*old_header)
     throw std::runtime_error("hv: " + path + " has another header than '" + kHeader + "'; move it away");
   const size_t columns = *old_header ? 9 : 10;
-  while (std::getline(f, line)) {
+  for (int number = 2; std::getline(f, line); ++number) {
     std::stringstream ss(line);
     std::vector<std::string> c;
     std::string item;
     while (std::getline(ss, item, ',')) c.push_back(item);
     if (!line.empty() && line.back() == ',') c.emplace_back();  // getline drops an empty last field
-    if (c.size() != columns) continue;  // a line cut by an interruption
+    if (c.size() != columns) {
+      skipped->push_back(number);
+      continue;
+    }
     HvRow r;
     try {
       r.speed_kt = std::stod(c[0]);
@@ -130,6 +134,7 @@ std::vector<HvRow> ReadRows(const std::string& path, bool* old_header) {
       r.wall_s = std::stod(c[8]);
       if (columns == 10) r.on_bound = c[9];
     } catch (const std::exception&) {
+      skipped->push_back(number);
       continue;
     }
     rows.push_back(r);
@@ -151,13 +156,19 @@ class Sweep {
   Sweep(const HvSweep& s, std::string dir, std::ostream& out) : s_(s), dir_(std::move(dir)), out_(out) {
     csv_ = dir_ + "/hv.csv";
     bool old_header = false;
-    const std::vector<HvRow> previous = ReadRows(csv_, &old_header);
+    std::vector<int> skipped;
+    const std::vector<HvRow> previous = ReadRows(csv_, &old_header, &skipped);
+    for (int line : skipped)
+      out_ << "hv: " << csv_ << " line " << line << " is not a row of " << (old_header ? 9 : 10)
+           << " fields (cut by an interruption?): ignored\n";
     for (const HvRow& r : previous) Record(r, false);
     const bool fresh = !std::filesystem::exists(csv_) || std::filesystem::file_size(csv_) == 0;
     if (fresh || old_header) {
       std::ofstream f(csv_);
       f << kHeader << '\n';
       for (const HvRow& r : previous) f << RowText(r) << '\n';
+    } else if (std::ifstream last(csv_, std::ios::ate); last.seekg(-1, std::ios::end) && last.get() != '\n') {
+      std::ofstream(csv_, std::ios::app) << '\n';  // a line cut short: the next row starts a line of its own
     }
     for (const HvMode& m : s_.modes) {
       if (!m.rto_lower.empty()) chains_.push_back({&m, "lower", m.rto_lower});
@@ -182,13 +193,9 @@ class Sweep {
            << " kt is of maneuver '" << r.maneuver << "', not of this sweep's file: solved again\n";
       it = rows_.erase(it);
     }
+    total_ = static_cast<int>(chains_.size() * s_.speeds_kt.size());
     for (const HvMode& m : s_.modes)
-      for (double v : s_.speeds_kt) {
-        for (const std::string& b : {std::string("lower"), std::string("upper_rto"), std::string("upper_cto")})
-          if (!(b == "lower" ? m.rto_lower : b == "upper_rto" ? m.rto_upper : m.cto).empty()) ++total_;
-        std::lock_guard<std::mutex> lock(mutex_);
-        CombineUpper(m, v);
-      }
+      for (double v : s_.speeds_kt) CombineUpper(m, v);  // before any worker: no lock needed
   }
 
   int Run() {
@@ -238,7 +245,8 @@ class Sweep {
     return it == rows_.end() ? nullptr : &it->second;
   }
 
-  /// The "upper" row once every upper candidate of the mode has converged at v (mutex held).
+  /// The "upper" row once every upper candidate of the mode has converged at v (mutex held, or
+  /// no worker started yet).
   void CombineUpper(const HvMode& m, double v) {
     const bool dnac = m.name == "dnac";
     if (Get(v, "upper", dnac)) return;

@@ -815,7 +815,7 @@ TEST(HvSweepRun, AnUpperPointIsSearchedAboveTheLowerBranch) {
 }
 
 // A row of hv.csv solved with another maneuver than the sweep's file now names (hv.yaml edited
-// since) is not taken as done: its point is solved again. A finished point whose solution.json is
+// since) is not taken as done: its point is solved again; a line cut short is named and ignored. A finished point whose solution.json is
 // damaged (cut by a full disk, say) costs the next point its warm start, not the chain: the
 // 10-kt point is solved from its cold guess (0 iterations: an evaluation) and recorded.
 TEST(HvSweepRun, ARowOfAnotherManeuverIsSolvedAgainAndADamagedSolutionOnlyCostsItsWarmStart) {
@@ -827,7 +827,8 @@ TEST(HvSweepRun, ARowOfAnotherManeuverIsSolvedAgainAndADamagedSolutionOnlyCostsI
                                     "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
   const std::string csv = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
                           "0,lower,0,converged,12,reduced_rto,1,5,10,\n"
-                          "10,lower,0,converged,30,old_rto,1,5,10,\n";
+                          "10,lower,0,converged,30,old_rto,1,5,10,\n"
+                          "10,upper_rto,0,conv";  // cut by an interruption: the next row starts a new line
   std::ofstream(dir + "out/hv.csv") << csv;
   std::ofstream(dir + "out/points/reduced_rto_0kt/solution.json") << "{\"final_time_s\": 1, \"initial_st";
   std::ostringstream log;
@@ -835,12 +836,14 @@ TEST(HvSweepRun, ARowOfAnotherManeuverIsSolvedAgainAndADamagedSolutionOnlyCostsI
   EXPECT_NE(log.str().find("the lower row at 10 kt is of maneuver 'old_rto', not of this sweep's file: solved again"),
             std::string::npos)
       << log.str();
+  EXPECT_NE(log.str().find("hv.csv line 4 is not a row of 10 fields (cut by an interruption?): ignored"), std::string::npos)
+      << log.str();
   EXPECT_NE(log.str().find("not a solution.json written by proprotor optimize"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("; not used as a guess"), std::string::npos) << log.str();
   std::ifstream f(dir + "out/hv.csv");
   std::stringstream written;
   written << f.rdbuf();
-  EXPECT_EQ(written.str().rfind(csv + "10,lower,0,iteration_limit,", 0), 0u) << written.str() << log.str();
+  EXPECT_EQ(written.str().rfind(csv + "\n10,lower,0,iteration_limit,", 0), 0u) << written.str() << log.str();
   EXPECT_NE(written.str().find(",reduced_rto,", csv.size()), std::string::npos) << written.str();
 }
 
