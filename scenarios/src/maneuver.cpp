@@ -510,11 +510,11 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
         res.solve.message = "guess: " + fl->message;
         return res;
       }
-      const Eigen::RowVectorXd z = fl->states.row(iz);
+      const Eigen::RowVectorXd zE = fl->states.row(iz);  // m, down positive, along the guess flight
       const double shift = it == nullptr ? -m.initial_height_guess_m - x[iz]
-                                         : -target - (terminal_height ? z[z.size() - 1] : z.maxCoeff());
+                                         : -target - (terminal_height ? zE[zE.size() - 1] : zE.maxCoeff());
       x[iz] = std::clamp(x[iz] + shift, -m.initial_height_upper_m, -m.initial_height_lower_m);
-      fl->states.row(iz).array() += x[iz] - z[0];
+      fl->states.row(iz).array() += x[iz] - zE[0];
       const double Tf = m.final_time_guess_s;
       auto at = [fl, Tf](const Eigen::MatrixXd& v, double tau) -> Eigen::VectorXd {
         const Eigen::VectorXd& t = fl->time_s;

@@ -133,7 +133,9 @@ struct ManeuverResult {
   TrimResult trim;
   optim::SolveResult solve;
   Eigen::MatrixXd rows;
-  double initial_height_m = 0.0;
+  /// H(0), m, at the returned point; NaN when there is none (trim or guess failed, or the point
+  /// could not be evaluated).
+  double initial_height_m = std::numeric_limits<double>::quiet_NaN();
   /// H(0) of the starting guess (the fixed-control flight ending at the terminal height, when
   /// the maneuver prescribes one; else the file's guess); NaN when warm-started.
   double guess_initial_height_m = std::numeric_limits<double>::quiet_NaN();
