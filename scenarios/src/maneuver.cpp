@@ -615,6 +615,8 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
     res.rows.resize(tr.time.size(), ny + 1);
     res.rows.col(0) = tr.time;
     res.rows.rightCols(ny) = tr.outputs.transpose();
+    res.history_violation = 0.0;  // until a sample says otherwise
+    res.worst_constraint.clear();
     auto check = [&](const ManeuverBound& b, Eigen::Index from) {
       const int j = ColumnIndex(b.quantity);
       for (Eigen::Index i = from; i < res.rows.rows(); ++i) {
@@ -650,10 +652,7 @@ ManeuverResult SolveManeuver(const multibody::VehicleConfig& file_vehicle, const
       }
       res.terminal_means.push_back(tm);
     }
-  } else {  // nothing to check is not a clean history (the solver's message says why)
-    res.history_violation = INFINITY;
-    res.worst_constraint = "no time history";
-  }
+  }  // else nothing to check, which is not a clean history: the defaults say so
   res.on_bound = BoxBoundsReached(m, res.initial_height_m, res.solve.final_time);
   res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;

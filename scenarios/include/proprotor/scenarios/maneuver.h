@@ -144,8 +144,8 @@ struct ManeuverResult {
   /// each quantity's unit (0 when all hold; infinite at a non-finite sample, and when there is
   /// no time history, worst_constraint "no time history"); the solver's own
   /// constraint_violation is scaled.
-  double history_violation = 0.0;
-  std::string worst_constraint;  ///< the quantity of history_violation
+  double history_violation = std::numeric_limits<double>::infinity();
+  std::string worst_constraint = "no time history";  ///< the quantity of history_violation
   /// Per terminal bound with mean_revolutions > 0: its sample times (s, T_f first) and the mean
   /// of the time history at them, the value the bound holds.
   struct TerminalMean {
