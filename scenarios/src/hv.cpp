@@ -43,6 +43,7 @@ HvSweep LoadHvSweep(const std::string& path) {
     s.parallel_chains = static_cast<int>(root.Integer("parallel_chains", Bounds::Closed(1, 64), ""));
   const MapReader modes = root.Map("modes");
   auto resolve = [&](const std::string& file) { return ResolveRelativeTo(path, file); };
+  std::map<std::string, std::string> names;  // maneuver name -> where hv.yaml names its file
   for (const char* name : {"helicopter", "dnac"}) {
     if (!modes.Has(name)) continue;
     const MapReader m = modes.Map(name);
@@ -56,6 +57,30 @@ HvSweep LoadHvSweep(const std::string& path) {
       if (!f->empty() && !std::filesystem::exists(*f)) m.FailHere("maneuver file not found: " + *f);
     if (mode.rto_lower.empty() && mode.rto_upper.empty() && mode.cto.empty())
       m.FailHere("expected at least one of rto_lower, rto_upper, cto (maneuver files)");
+    // A file in the wrong place would draw a wrong diagram without a word: each branch has its
+    // objective, each mode its controls, and each file its own name (its points are kept under
+    // points/<name>_<speed>kt, and read back as warm starts).
+    for (const auto& [key, file] : {std::pair<std::string, std::string>{"rto_lower", mode.rto_lower},
+                                    {"rto_upper", mode.rto_upper},
+                                    {"cto", mode.cto}}) {
+      if (file.empty()) continue;
+      const Maneuver man = LoadManeuver(file);
+      const bool lower = key == "rto_lower";
+      if (man.initial_height_sign != (lower ? -1.0 : 1.0))
+        m.Fail(key, file + " " + (lower ? "minimizes" : "maximizes") + " H(0); the " +
+                        (lower ? "lower branch maximizes it" : "upper-branch candidates minimize it") +
+                        " (initial_height.objective: " + (lower ? "maximize" : "minimize") + ")");
+      const bool nacelle = std::any_of(man.controls.begin(), man.controls.end(),
+                                       [](const ManeuverControl& c) { return c.name == "nacelle"; });
+      if (nacelle != (mode.name == "dnac"))
+        m.Fail(key, file + (nacelle ? " has a" : " has no") + " nacelle control; the " + mode.name + " mode's files " +
+                        (nacelle ? "fly with the nacelles at the trim's angle" : "have one (controls.nacelle)"));
+      const std::string where = "modes." + mode.name + "." + key;
+      const auto [it, added] = names.emplace(man.name, where);
+      if (!added)
+        m.Fail(key, file + " has the maneuver name '" + man.name + "' of " + it->second +
+                        "'s file; each branch and mode needs a file of its own name (points/<name>_<speed>kt)");
+    }
     s.modes.push_back(mode);
   }
   modes.Finish();

@@ -348,6 +348,59 @@ std::string ReducedRtoYaml(int max_iterations, double final_time_s = 3) {
   return y.str();
 }
 
+// The reduced RTO as another branch or mode of an H-V sweep (each needs a file of its own name,
+// objective and controls; LoadHvSweep): `upper` minimizes H(0) (name reduced_rto_upper), `dnac`
+// adds the nacelle control (suffix _dnac).
+std::string ReducedRtoVariant(int max_iterations, double final_time_s, bool upper, bool dnac) {
+  std::string y = ReducedRtoYaml(max_iterations, final_time_s);
+  const std::string name = std::string("reduced_rto") + (upper ? "_upper" : "") + (dnac ? "_dnac" : "");
+  y.replace(y.find("name: reduced_rto"), 17, "name: " + name);
+  if (upper) y.replace(y.find("objective: maximize"), 19, "objective: minimize");
+  if (dnac) y.replace(y.find("controls:\n"), 10, "controls:\n  nacelle: {lower_deg: 60, upper_deg: 95, rate_weight: 1.0}\n");
+  return y;
+}
+
+// A maneuver file in the wrong place of hv.yaml would draw a wrong diagram without a word: an
+// upper-branch candidate that maximizes H(0), a helicopter-mode file with the nacelle control (or
+// a DNAC one without), two places with one maneuver name (their points would share a directory
+// and warm-start each other).
+TEST(HvFile, AFileInTheWrongBranchOrModeIsNamed) {
+  const std::string dir = ::testing::TempDir() + "hv_wrong_files/";
+  std::filesystem::create_directories(dir);
+  for (const bool upper : {false, true})
+    for (const bool nacelle : {false, true})
+      std::ofstream(dir + "r" + (upper ? "u" : "l") + (nacelle ? "d" : "") + ".yaml")
+          << ReducedRtoVariant(1, 1.0, upper, nacelle);
+  auto error = [&](const std::string& modes) {
+    std::ofstream(dir + "hv.yaml") << "name: x\nspeeds_kt: [0]\nmodes: {" << modes << "}\n";
+    try {
+      LoadHvSweep(dir + "hv.yaml");
+      return std::string("accepted");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+  };
+  auto expect = [&](const std::string& modes, const std::vector<std::string>& needles) {
+    const std::string e = error(modes);
+    for (const std::string& n : needles) EXPECT_NE(e.find(n), std::string::npos) << modes << ": " << e;
+  };
+  expect("helicopter: {rto_lower: rl.yaml, rto_upper: ru.yaml}, dnac: {rto_lower: rld.yaml, rto_upper: rud.yaml}",
+         {"accepted"});
+  expect("helicopter: {rto_lower: rl.yaml, rto_upper: rl.yaml}",
+         {"hv.yaml", "modes.helicopter.rto_upper",
+          "rl.yaml maximizes H(0); the upper-branch candidates minimize it (initial_height.objective: minimize)"});
+  expect("helicopter: {rto_lower: ru.yaml}",
+         {"modes.helicopter.rto_lower", "ru.yaml minimizes H(0); the lower branch maximizes it"});
+  expect("helicopter: {rto_lower: rld.yaml}",
+         {"modes.helicopter.rto_lower", "rld.yaml has a nacelle control; the helicopter mode's files fly with the "
+                                        "nacelles at the trim's angle"});
+  expect("dnac: {cto: ru.yaml}",
+         {"modes.dnac.cto", "ru.yaml has no nacelle control; the dnac mode's files have one (controls.nacelle)"});
+  // The same file as both upper-branch candidates: one problem solved twice into one directory.
+  expect("helicopter: {rto_upper: ru.yaml, cto: ru.yaml}",
+         {"modes.helicopter.cto", "has the maneuver name 'reduced_rto_upper' of modes.helicopter.rto_upper's file"});
+}
+
 // An optimum on the file's own bound of the free H(0) or T_f is named (summary.json and hv.csv
 // "on_bound"): there the box, not the flight, sets H(0). Within the constraint tolerance (1 cm,
 // 0.01 s); a fixed final time is not a bound reached.
@@ -720,7 +773,7 @@ TEST(HvSweepRun, EveryPointIsWrittenAndALimitedPointContinuesOnRerun) {
 }
 
 // Runs an hv sweep of the reduced RTO as both branches in helicopter mode (and, with `dnac`, in
-// the DNAC mode too, the same file) at 0, 10 and 20 kt (one chain at a time, no plots) over an
+// the DNAC mode too; ReducedRtoVariant) at 0, 10 and 20 kt (one chain at a time, no plots) over an
 // out/hv.csv holding `csv`; returns the hv.csv after it and the sweep's log in *log. The sweep's
 // exit code is expected to be `rc` (1: a point stopped by its limit).
 std::string SweepReducedRtoOver(const std::string& name, const std::string& csv, std::string* log, bool dnac = false,
@@ -728,10 +781,14 @@ std::string SweepReducedRtoOver(const std::string& name, const std::string& csv,
   const std::string dir = ::testing::TempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "out");
-  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
+  for (const bool upper : {false, true})
+    for (const bool nacelle : {false, true})
+      std::ofstream(dir + "reduced_rto" + (upper ? "_upper" : "") + (nacelle ? "_dnac" : "") + ".yaml")
+          << ReducedRtoVariant(1, 1.0, upper, nacelle);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
-                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}"
-                                 << (dnac ? ", dnac: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}" : "") << "}\n";
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto_upper.yaml}"
+                                 << (dnac ? ", dnac: {rto_lower: reduced_rto_dnac.yaml, rto_upper: reduced_rto_upper_dnac.yaml}" : "")
+                                 << "}\n";
   std::ofstream(dir + "out/hv.csv") << csv;
   std::ostringstream out;
   EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, out), rc) << out.str();
@@ -751,9 +808,9 @@ TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
   const std::string written = SweepReducedRtoOver("hv_old_csv",
                                                   "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s\n"
                                                   "0,lower,0,converged,12,reduced_rto,4,50,100\n"
-                                                  "0,upper_rto,0,converged,40,reduced_rto,10,90,200\n"
+                                                  "0,upper_rto,0,converged,40,reduced_rto_upper,10,90,200\n"
                                                   "10,lower,0,acceptable,45,reduced_rto,15,70,150\n"
-                                                  "10,upper_rto,0,converged,30,reduced_rto,9,80,180\n",
+                                                  "10,upper_rto,0,converged,30,reduced_rto_upper,9,80,180\n",
                                                   &log);
   std::stringstream f(written);
   std::vector<std::string> r;
@@ -761,7 +818,7 @@ TEST(HvSweepRun, AnOldCsvIsRewrittenAndTheSweepEndsWhereTheBranchesMet) {
   ASSERT_EQ(r.size(), 7u) << log;  // the 4 rows and the upper branch at 0 and 10 kt
   EXPECT_EQ(r[0], "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound");
   EXPECT_EQ(r[3], "10,lower,0,acceptable,45,reduced_rto,15,70,150,");
-  EXPECT_EQ(r[6], "10,upper,0,converged,30,reduced_rto,9,80,180,");
+  EXPECT_EQ(r[6], "10,upper,0,converged,30,reduced_rto_upper,9,80,180,");
   EXPECT_NE(log.find("helicopter branches met below 20 kt"), std::string::npos) << log;
   EXPECT_EQ(log.find("continues"), std::string::npos) << log;
 }
@@ -777,17 +834,18 @@ TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
   const std::string csv =
       "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
       "0,lower,0,converged,12,reduced_rto,4,50,100,\n"
-      "0,upper_rto,0,converged,40,reduced_rto,10,90,200,\n"
+      "0,upper_rto,0,converged,40,reduced_rto_upper,10,90,200,\n"
       "10,lower,0,acceptable,60,reduced_rto,9,60,150,H0_max\n"
-      "0,lower,1,converged,13,reduced_rto,4,50,100,\n"
-      "0,upper_rto,1,converged,30,reduced_rto,10,90,200,\n";
+      "0,lower,1,converged,13,reduced_rto_dnac,4,50,100,\n"
+      "0,upper_rto,1,converged,30,reduced_rto_upper_dnac,10,90,200,\n";
   std::string log;
   EXPECT_EQ(SweepReducedRtoOver("hv_lower_on_box", csv, &log, true),
-            csv + "0,upper,0,converged,40,reduced_rto,10,90,200,\n0,upper,1,converged,30,reduced_rto,10,90,200,\n")
+            csv + "0,upper,0,converged,40,reduced_rto_upper,10,90,200,\n"
+                  "0,upper,1,converged,30,reduced_rto_upper_dnac,10,90,200,\n")
       << log;
   const std::string reason = "hv: the helicopter lower branch at 10 kt ended on its file's H0_max bound (every height below it lands";
   EXPECT_NE(log.find(reason + ": no avoid region); reduced_rto stops"), std::string::npos) << log;
-  EXPECT_NE(log.find(reason + ", with DNAC too: no avoid region); reduced_rto stops"), std::string::npos) << log;
+  EXPECT_NE(log.find(reason + ", with DNAC too: no avoid region); reduced_rto_dnac stops"), std::string::npos) << log;
   EXPECT_EQ(log.find("branches met"), std::string::npos) << log;
 }
 
@@ -802,12 +860,12 @@ TEST(HvSweepRun, AnUpperPointIsSearchedAboveTheLowerBranch) {
       "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
       "0,lower,0,converged,20,reduced_rto,1,5,10,\n"
       "10,lower,0,converged,25,reduced_rto,1,5,10,\n"
-      "10,upper_rto,0,converged,25.0005,reduced_rto,1,5,10,H0_min\n";
+      "10,upper_rto,0,converged,25.0005,reduced_rto_upper,1,5,10,H0_min\n";
   std::string log;
   const std::string written = SweepReducedRtoOver("hv_upper_above_lower", csv, &log, false, 1);
-  ASSERT_EQ(written.rfind(csv + "10,upper,0,converged,25.0005,reduced_rto,1,5,10,H0_min\n0,upper_rto,0,iteration_limit,", 0), 0u)
+  ASSERT_EQ(written.rfind(csv + "10,upper,0,converged,25.0005,reduced_rto_upper,1,5,10,H0_min\n0,upper_rto,0,iteration_limit,", 0), 0u)
       << written << log;
-  EXPECT_NE(log.find("hv: reduced_rto_0kt is searched above the helicopter lower branch: H(0) >= 20 m"), std::string::npos) << log;
+  EXPECT_NE(log.find("hv: reduced_rto_upper_0kt is searched above the helicopter lower branch: H(0) >= 20 m"), std::string::npos) << log;
   const std::string hover = written.substr(written.rfind("0,upper_rto,0,iteration_limit,"));
   EXPECT_GE(std::stod(hover.substr(std::string("0,upper_rto,0,iteration_limit,").size())), 20.0 - 1e-6) << hover;
   EXPECT_NE(log.find("helicopter branches met below 20 kt; reduced_rto stops"), std::string::npos) << log;
@@ -859,10 +917,7 @@ TEST(HvSweepRun, ADnacPointWorseThanTheHelicopterPointIsSolvedAgainFromIt) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(80, 1.0);
-  std::string dnac = ReducedRtoYaml(0, 1.0);
-  dnac.replace(dnac.find("name: reduced_rto"), 17, "name: reduced_rto_dnac");
-  dnac.replace(dnac.find("controls:\n"), 10, "controls:\n  nacelle: {lower_deg: 60, upper_deg: 95, rate_weight: 1.0}\n");
-  std::ofstream(dir + "reduced_rto_dnac.yaml") << dnac;
+  std::ofstream(dir + "reduced_rto_dnac.yaml") << ReducedRtoVariant(0, 1.0, false, true);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0]\nparallel_chains: 2\nmodes: {helicopter: {rto_lower: "
                                     "reduced_rto.yaml}, dnac: {rto_lower: reduced_rto_dnac.yaml}}\n";
   std::ostringstream log;

@@ -17,6 +17,10 @@
 /// upper points, which wait for it), so a fresh sweep may solve lower points past the speed where
 /// the branches meet; a DNAC chain waits for the helicopter lower point at each speed. A row of
 /// hv.csv of another maneuver than the file names for its branch is solved again.
+///
+/// LoadHvSweep checks the files' places: the lower branch maximizes H(0), the upper-branch
+/// candidates minimize it, the `dnac` files have the nacelle control and the `helicopter` ones
+/// not, and no two places share a maneuver name (the point directories are named by it).
 #include <iosfwd>
 #include <string>
 #include <vector>
