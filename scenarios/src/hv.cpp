@@ -186,7 +186,12 @@ class Sweep {
     for (int line : skipped)
       out_ << "hv: " << csv_ << " line " << line << " is not a row of " << (old_header ? 9 : 10)
            << " fields (cut by an interruption?): ignored\n";
-    for (const HvRow& r : previous) Record(r, false);
+    for (HvRow r : previous) {
+      // hv.csv holds 10 digits: a row is of the sweep's speed that prints as its speed.
+      for (double v : s_.speeds_kt)
+        if (std::abs(r.speed_kt - v) <= 1e-9 * std::max(1.0, std::abs(v))) r.speed_kt = v;
+      Record(r, false);
+    }
     const bool fresh = !std::filesystem::exists(csv_) || std::filesystem::file_size(csv_) == 0;
     if (fresh || old_header) {
       std::ofstream f(csv_);
@@ -342,7 +347,7 @@ class Sweep {
 
   static std::string Tag(const std::string& maneuver, double v) {
     std::ostringstream tag;
-    tag << maneuver << '_' << v << "kt";
+    tag << maneuver << '_' << std::setprecision(10) << v << "kt";
     return tag.str();
   }
 

@@ -849,6 +849,27 @@ TEST(HvSweepRun, ALowerPointOnItsHeightBoundEndsTheSweepWithoutUpperPoints) {
   EXPECT_EQ(log.find("branches met"), std::string::npos) << log;
 }
 
+// hv.csv writes speeds to 10 digits: a speed of hv.yaml with more (here 10.00000000004 kt,
+// written "10") still finds its rows on a rerun, and no point is solved again.
+TEST(HvSweepRun, ARowIsFoundAtASpeedOfMoreDigitsThanTheCsvHolds) {
+  const std::string dir = ::testing::TempDir() + "hv_speed_digits/";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "out");
+  std::ofstream(dir + "reduced_rto.yaml") << ReducedRtoYaml(1, 1.0);
+  std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10.00000000004]\nparallel_chains: 1\n"
+                                    "modes: {helicopter: {rto_lower: reduced_rto.yaml}}\n";
+  const std::string csv = "speed_kt,branch,dnac,status,H0_m,maneuver,Tf_s,iterations,wall_s,on_bound\n"
+                          "0,lower,0,converged,12,reduced_rto,1,5,10,\n"
+                          "10,lower,0,converged,14,reduced_rto,1,5,10,\n";
+  std::ofstream(dir + "out/hv.csv") << csv;
+  std::ostringstream log;
+  EXPECT_EQ(RunHvCommand({dir + "hv.yaml", "--out", dir + "out", "--plots", "0"}, log), 0) << log.str();
+  std::ifstream f(dir + "out/hv.csv");
+  std::stringstream written;
+  written << f.rdbuf();
+  EXPECT_EQ(written.str(), csv) << log.str();
+}
+
 // Every height up to the lower branch lands (its flights), so an upper point is searched above it:
 // from its neighbour's flight the XV-15 RTO upper at 10 kt otherwise ended at 3.84 m, a 2-s
 // landing under the 16.40-m lower branch (docs/maneuvers.md). Here the hover upper point is solved
