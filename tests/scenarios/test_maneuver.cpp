@@ -360,6 +360,15 @@ std::string ReducedRtoVariant(int max_iterations, double final_time_s, bool uppe
   return y;
 }
 
+// Writes the four variants into dir: reduced_rto.yaml, reduced_rto_upper.yaml, reduced_rto_dnac.yaml,
+// reduced_rto_upper_dnac.yaml (file name = maneuver name).
+void WriteReducedRtoVariants(const std::string& dir, int max_iterations, double final_time_s) {
+  for (const bool upper : {false, true})
+    for (const bool dnac : {false, true})
+      std::ofstream(dir + "reduced_rto" + (upper ? "_upper" : "") + (dnac ? "_dnac" : "") + ".yaml")
+          << ReducedRtoVariant(max_iterations, final_time_s, upper, dnac);
+}
+
 // A maneuver file in the wrong place of hv.yaml would draw a wrong diagram without a word: an
 // upper-branch candidate that maximizes H(0), a helicopter-mode file with the nacelle control (or
 // a DNAC one without), two places with one maneuver name (their points would share a directory
@@ -367,10 +376,7 @@ std::string ReducedRtoVariant(int max_iterations, double final_time_s, bool uppe
 TEST(HvFile, AFileInTheWrongBranchOrModeIsNamed) {
   const std::string dir = ::testing::TempDir() + "hv_wrong_files/";
   std::filesystem::create_directories(dir);
-  for (const bool upper : {false, true})
-    for (const bool nacelle : {false, true})
-      std::ofstream(dir + "r" + (upper ? "u" : "l") + (nacelle ? "d" : "") + ".yaml")
-          << ReducedRtoVariant(1, 1.0, upper, nacelle);
+  WriteReducedRtoVariants(dir, 1, 1.0);
   auto error = [&](const std::string& modes) {
     std::ofstream(dir + "hv.yaml") << "name: x\nspeeds_kt: [0]\nmodes: {" << modes << "}\n";
     try {
@@ -384,20 +390,21 @@ TEST(HvFile, AFileInTheWrongBranchOrModeIsNamed) {
     const std::string e = error(modes);
     for (const std::string& n : needles) EXPECT_NE(e.find(n), std::string::npos) << modes << ": " << e;
   };
-  expect("helicopter: {rto_lower: rl.yaml, rto_upper: ru.yaml}, dnac: {rto_lower: rld.yaml, rto_upper: rud.yaml}",
+  expect("helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto_upper.yaml}, "
+         "dnac: {rto_lower: reduced_rto_dnac.yaml, rto_upper: reduced_rto_upper_dnac.yaml}",
          {"accepted"});
-  expect("helicopter: {rto_lower: rl.yaml, rto_upper: rl.yaml}",
+  expect("helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto.yaml}",
          {"hv.yaml", "modes.helicopter.rto_upper",
-          "rl.yaml maximizes H(0); the upper-branch candidates minimize it (initial_height.objective: minimize)"});
-  expect("helicopter: {rto_lower: ru.yaml}",
-         {"modes.helicopter.rto_lower", "ru.yaml minimizes H(0); the lower branch maximizes it"});
-  expect("helicopter: {rto_lower: rld.yaml}",
-         {"modes.helicopter.rto_lower", "rld.yaml has a nacelle control; the helicopter mode's files fly with the "
+          "reduced_rto.yaml maximizes H(0); the upper-branch candidates minimize it (initial_height.objective: minimize)"});
+  expect("helicopter: {rto_lower: reduced_rto_upper.yaml}",
+         {"modes.helicopter.rto_lower", "reduced_rto_upper.yaml minimizes H(0); the lower branch maximizes it"});
+  expect("helicopter: {rto_lower: reduced_rto_dnac.yaml}",
+         {"modes.helicopter.rto_lower", "reduced_rto_dnac.yaml has a nacelle control; the helicopter mode's files fly with the "
                                         "nacelles at the trim's angle"});
-  expect("dnac: {cto: ru.yaml}",
-         {"modes.dnac.cto", "ru.yaml has no nacelle control; the dnac mode's files have one (controls.nacelle)"});
+  expect("dnac: {cto: reduced_rto_upper.yaml}",
+         {"modes.dnac.cto", "reduced_rto_upper.yaml has no nacelle control; the dnac mode's files have one (controls.nacelle)"});
   // The same file as both upper-branch candidates: one problem solved twice into one directory.
-  expect("helicopter: {rto_upper: ru.yaml, cto: ru.yaml}",
+  expect("helicopter: {rto_upper: reduced_rto_upper.yaml, cto: reduced_rto_upper.yaml}",
          {"modes.helicopter.cto", "has the maneuver name 'reduced_rto_upper' of modes.helicopter.rto_upper's file"});
 }
 
@@ -781,10 +788,7 @@ std::string SweepReducedRtoOver(const std::string& name, const std::string& csv,
   const std::string dir = ::testing::TempDir() + name + "/";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir + "out");
-  for (const bool upper : {false, true})
-    for (const bool nacelle : {false, true})
-      std::ofstream(dir + "reduced_rto" + (upper ? "_upper" : "") + (nacelle ? "_dnac" : "") + ".yaml")
-          << ReducedRtoVariant(1, 1.0, upper, nacelle);
+  WriteReducedRtoVariants(dir, 1, 1.0);
   std::ofstream(dir + "hv.yaml") << "name: reduced\nspeeds_kt: [0, 10, 20]\nparallel_chains: 1\n"
                                     "modes: {helicopter: {rto_lower: reduced_rto.yaml, rto_upper: reduced_rto_upper.yaml}"
                                  << (dnac ? ", dnac: {rto_lower: reduced_rto_dnac.yaml, rto_upper: reduced_rto_upper_dnac.yaml}" : "")
